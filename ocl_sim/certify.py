@@ -148,6 +148,7 @@ def _key_figures_dynamic(summary: dict) -> list[dict]:
                 "max_N": p["max_N"],
                 "min_N": p["min_N"],
                 "contact_loss_pct": p["contact_loss_pct"],
+                "contact_loss_unfiltered_pct": p.get("contact_loss_unfiltered_pct"),
                 "max_uplift_support_mm": p["max_uplift_support_mm"],
                 "contact_point_range_mm": p["contact_point_range_mm"],
             }

@@ -507,6 +507,7 @@ def postprocess(
                 "skewness": st.skewness,
                 "excess_kurtosis": st.excess_kurtosis,
                 "contact_loss_pct": st.contact_loss_percent,
+                "contact_loss_unfiltered_pct": st.contact_loss_unfiltered_percent,
                 "contact_point_range_mm": 1e3 * cp_range,
                 "max_uplift_support_mm": max(finite) if finite else float("nan"),
                 "contact_point_range_per_span_mm": (1e3 * per_span).tolist(),

@@ -61,7 +61,8 @@ STATISTICS_ROWS = (
     ("stat_min_N", "statistical minimum F<sub>m</sub> − 3σ [N]", "%.1f"),
     ("skewness", "skewness [–]", "%.3f"),
     ("excess_kurtosis", "excess kurtosis [–]", "%.3f"),
-    ("contact_loss_pct", "contact loss [%]", "%.2f"),
+    ("contact_loss_pct", "contact loss, 0–20 Hz force [%]", "%.2f"),
+    ("contact_loss_unfiltered_pct", "contact loss, unfiltered force (informative) [%]", "%.2f"),
     ("contact_point_range_mm", "range of the contact point, longest span [mm]", "%.1f"),
     ("max_uplift_support_mm", "maximum uplift at a support [mm]", "%.1f"),
 )

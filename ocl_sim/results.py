@@ -58,6 +58,7 @@ PANTOGRAPH_KEYS = (
     "skewness",
     "excess_kurtosis",
     "contact_loss_pct",
+    "contact_loss_unfiltered_pct",
     "contact_point_range_mm",
     "max_uplift_support_mm",
     "uplift_at_supports",

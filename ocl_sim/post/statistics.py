@@ -175,7 +175,12 @@ class ContactForceStatistics:
     histogram_counts: NDArray[np.int64]
     """Number of samples per bin [-]."""
     contact_loss_percent: float
-    """Share of the time with ``F ≤ contact_loss_threshold_N`` [%] (3.11)."""
+    """Share of the time with ``F ≤ contact_loss_threshold_N`` [%] (3.11), counted on the
+    force of the frequency range of interest (``force_N``; 9.1: the output parameters are
+    filtered to exclude frequencies outside that range)."""
+    contact_loss_unfiltered_percent: float
+    """The same share counted on the unfiltered force (``raw_force_N``) [%]: informative, it
+    includes separations faster than the frequency range of interest."""
     contact_loss_threshold_N: float
     """Threshold used for contact loss [N]."""
 
@@ -207,8 +212,8 @@ def contact_force_statistics(
     dt_s
         Sampling interval [s].
     raw_force_N
-        Unfiltered contact force over the same samples [N], used for the contact loss;
-        default ``force_N``.
+        Unfiltered contact force over the same samples [N], for the informative
+        ``contact_loss_unfiltered_percent``; default ``force_N``.
     contact_loss_threshold_N
         Force at or below which contact counts as lost [N].
     bin_width_N, bin_edges_N
@@ -241,6 +246,9 @@ def contact_force_statistics(
         excess_kurtosis=_central_moment_ratio(data, 4) - 3.0,
         histogram_edges_N=edges,
         histogram_counts=counts.astype(np.int64),
-        contact_loss_percent=contact_loss_percent(raw, threshold_N=contact_loss_threshold_N),
+        contact_loss_percent=contact_loss_percent(data, threshold_N=contact_loss_threshold_N),
+        contact_loss_unfiltered_percent=contact_loss_percent(
+            raw, threshold_N=contact_loss_threshold_N
+        ),
         contact_loss_threshold_N=float(contact_loss_threshold_N),
     )

@@ -24,8 +24,11 @@ class SolverSpec(StrictModel):
     """Newmark average acceleration, or HHT-α."""
     hht_alpha: Annotated[float, Field(ge=-1.0 / 3.0, le=0.0)] = 0.0
     """HHT-α parameter in [−1/3, 0] (only for ``integrator: hht``)."""
-    contact_stiffness_N_m: PositiveFloat = 50_000.0
-    """Penalty stiffness of the unilateral contact [N/m]."""
+    contact_stiffness_N_m: PositiveFloat = 1.0e6
+    """Penalty stiffness of the unilateral contact [N/m]. The default is in the converged
+    (rigid-contact) regime of the lumped pantograph models of A.3, which have no contact
+    compliance: doubling it changes σ by < 0.5 % (docs/validation.md). A strip stiffness of a
+    real pantograph belongs in its model as a stage."""
     damping: RayleighDampingSpec
     """The line's damping; the Annex A values are stated in each scenario (A.2.1)."""
     rayleigh_on: Literal["wires", "wires_and_droppers", "line"] = "wires"

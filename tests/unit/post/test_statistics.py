@@ -75,13 +75,18 @@ def test_contact_loss_of_a_sinusoid_matches_time_fraction():
     assert contact_loss_percent(force) == pytest.approx(exact, abs=100.0 * 2 * periods / n)
 
 
-def test_contact_loss_counted_on_raw_force():
+def test_contact_loss_counted_on_filtered_force_raw_reported():
+    # 9.1: outputs are those of the frequency range of interest; the unfiltered share is
+    # reported beside it.
     raw = np.full(1000, 100.0)
     raw[100:110] = 0.0
     smooth = np.full(1000, 99.0)  # stands for the filtered force with the plateau smoothed
+    smooth[500:503] = -1.0
     s = contact_force_statistics(smooth, 1e-3, raw_force_N=raw)
-    assert s.contact_loss_percent == pytest.approx(1.0)
+    assert s.contact_loss_percent == pytest.approx(0.3)
+    assert s.contact_loss_unfiltered_percent == pytest.approx(1.0)
     assert s.contact_loss_threshold_N == 0.0
+    assert contact_force_statistics(raw, 1e-3).contact_loss_unfiltered_percent == 1.0
     with pytest.raises(ValueError, match="shape"):
         contact_force_statistics(smooth, 1e-3, raw_force_N=raw[:-1])
 
