@@ -242,6 +242,27 @@ def run(
 
 
 @app.command()
+def report(
+    run_dirs: Annotated[list[Path], typer.Argument(help="Run folders written by ocl run.")],
+) -> None:
+    """Render report.html of finished runs again from their own files (no simulation).
+
+    Each RUN_DIR must hold scenario.resolved.yaml, summary.json and timeseries.h5 of one run
+    (the scenario's hash is checked against summary.json). Exit status 0, or 2 for a folder
+    that is not a complete, consistent run folder (nothing is written for it).
+    """
+    from ocl_sim.rerender import rerender_report
+
+    for run_dir in run_dirs:
+        try:
+            path = rerender_report(run_dir)
+        except OclError as exc:
+            _fail(exc)
+        typer.echo(f"wrote {path}")
+    raise typer.Exit(0)
+
+
+@app.command()
 def sweep(
     file: Annotated[Path, typer.Argument(help="Sweep file (docs/sweeps.md).")],
     output: Annotated[Path, typer.Option("--output", "-o", help="Results folder.")] = Path(

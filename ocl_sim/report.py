@@ -533,6 +533,7 @@ def render_run_report(
     summary: dict,
     series,
     date: str | None = None,
+    rerendered: bool = False,
 ) -> str:
     """Render ``report.html`` of a run.
 
@@ -548,6 +549,9 @@ def render_run_report(
         The run's :class:`~ocl_sim.results.TimeSeries`.
     date
         Date printed in the header (default: now, UTC).
+    rerendered
+        The report is rendered again from a run folder (``ocl report``), not by the run: the
+        header says so beside the version that computed the results.
     """
     scenario = loaded.scenario
     static, note = static_for_report(scenario, prep.equilibrium)
@@ -560,4 +564,5 @@ def render_run_report(
         static_note=note,
         date=date,
     )
+    ctx["rerendered"] = rerendered
     return environment().get_template("report.html").render(**ctx)

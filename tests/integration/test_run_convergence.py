@@ -32,3 +32,25 @@ def test_halving_element_and_step_changes_sigma_by_less_than_2_percent():
         for key in ("std_N", "std_0_5_N", "std_5_20_N", "std_0_20_N"):
             assert abs(h[key] - b[key]) < 0.02 * h[key], (b["index"], key, b[key], h[key])
         assert abs(h["mean_N"] - b["mean_N"]) < 0.5
+
+
+@pytest.mark.slow
+def test_default_contact_stiffness_is_converged():
+    # The A.3 pantograph models have no contact compliance: the penalty spring must be stiff
+    # enough that doubling it changes the clause-9 values by less than the discretisation
+    # criterion above (docs/validation.md, contact stiffness). annexA_id2 (320 km/h) is the
+    # case most sensitive to it.
+    sc = load_scenario(scenarios_dir() / "annexA_id2.yaml").scenario
+    stiffer = sc.model_copy(
+        update={
+            "solver": sc.solver.model_copy(
+                update={"contact_stiffness_N_m": 2.0 * sc.solver.contact_stiffness_N_m}
+            )
+        }
+    )
+    base, stiff = _results(sc), _results(stiffer)
+    for b, h in zip(base, stiff, strict=True):
+        for key in ("std_N", "std_0_5_N", "std_5_20_N", "std_0_20_N"):
+            assert abs(h[key] - b[key]) < 0.02 * h[key], (b["index"], key, b[key], h[key])
+        assert abs(h["max_N"] - b["max_N"]) < 0.02 * h["max_N"]
+        assert abs(h["min_N"] - b["min_N"]) < 0.02 * h["max_N"]
