@@ -39,7 +39,7 @@ def test_model_error_exits_2(tmp_path):
     shutil.copytree(scenarios_dir(), lib)
     path = lib / "annexA_id1.yaml"
     text = path.read_text(encoding="utf-8").replace(
-        "section: {kind: middle_spans, n_spans: 10}", "section: {kind: middle_spans, n_spans: 26}"
+        "section: {kind: middle_spans, n_spans: 10}", "section: {kind: middle_spans, n_spans: 46}"
     )
     path.write_text(text, encoding="utf-8")
     out = tmp_path / "out"

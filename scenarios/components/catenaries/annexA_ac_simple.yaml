@@ -19,7 +19,8 @@ messenger_support: {kind: spring_damper, stiffness_N_m: 500000, damping_Ns_m: 10
 form_finding: design_heights
 uniform:
   span_length_m: 55
-  n_spans: 30              # "more than ten identical spans" (A.2.1); room for two pantographs 200 m apart
+  n_spans: 50              # "more than ten identical spans" (A.2.1): long enough that the middle ten are free
+                           # of start-up transients (clause 8; model-length convergence, docs/validation.md)
   contact_wire_height_m: 0.0
   cw_stagger_m: 0.20          # Table A.1 "stagger of contact wire" ±0.20 m
   encumbrance_m: 1.20

@@ -22,7 +22,8 @@ messenger_support: {kind: fixed}
 form_finding: design_heights
 uniform:
   span_length_m: 65
-  n_spans: 26
+  n_spans: 50              # "more than ten identical spans" (A.2.1): long enough that the middle ten are free
+                           # of start-up transients (clause 8; model-length convergence, docs/validation.md)
   contact_wire_height_m: 0.0
   cw_stagger_m: 0.30          # Table A.1 "stagger of contact wire" ±0.30 m
   encumbrance_m: 1.80

@@ -13,7 +13,7 @@ runner = CliRunner()
 def test_compile_summary_annexA_id1():
     result = runner.invoke(app, ["compile", str(ROOT / "scenarios" / "annexA_id1.yaml")])
     assert result.exit_code == 0, result.output
-    assert "DOFs" in result.stdout and "droppers 270" in result.stdout  # 30 spans × 9 droppers
+    assert "DOFs" in result.stdout and "droppers 450" in result.stdout  # 50 spans × 9 droppers
     assert "contact wire 127.7 m/s" in result.stdout  # √(22000/1.35)
     assert "WARNING" not in result.stdout
 

@@ -21,12 +21,12 @@ def id1():
 def test_plan_of_annex_a_id1(id1):
     sc, model = id1
     plan = pl.plan_run(model, sc)
-    assert plan.section_m == (550.0, 1100.0)  # middle 10 of 30 spans of 55 m (11.3)
+    assert plan.section_m == (1100.0, 1650.0)  # middle 10 of 50 spans of 55 m (11.3)
     assert plan.x0_m == (227.5, 27.5)  # rearmost in the middle of the first span
     assert min(plan.run_in_m) >= pl.MIN_RUN_IN_SPANS * 55.0
     assert plan.end_clearance_m >= pl.END_CLEARANCE_SPANS * 55.0
     v = 275 / 3.6
-    assert plan.x0_m[1] + v * plan.duration_s == pytest.approx(1100.0 + v * pl.TAIL_S)
+    assert plan.x0_m[1] + v * plan.duration_s == pytest.approx(1650.0 + v * pl.TAIL_S)
 
 
 def test_short_line_is_refused(id1):
@@ -45,7 +45,7 @@ def test_short_line_is_refused(id1):
 def test_support_points_name_every_steady_arm(id1):
     _, model = id1
     pts = pl.support_points(model)
-    assert len(pts) == 29
+    assert len(pts) == 49  # the supports between the two anchors of 50 spans
     assert pts[0][0] == "uniform/2" and pts[0][2] == 55.0
 
 
