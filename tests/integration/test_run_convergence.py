@@ -1,5 +1,6 @@
-"""Convergence of the default settings (docs/dynamic.md): halving the element length and the
-time step changes the clause-9 values of annexA_id1 by less than 2 % (issue 4, item 6)."""
+"""Convergence of the default settings (docs/dynamic.md, docs/validation.md): halving the
+element length and the time step, doubling the contact stiffness and lengthening the Annex A
+line by ten spans each change the clause-9 values by less than 2 % (issue 4 item 6, issue 5)."""
 
 import pytest
 
@@ -54,3 +55,24 @@ def test_default_contact_stiffness_is_converged():
             assert abs(h[key] - b[key]) < 0.02 * h[key], (b["index"], key, b[key], h[key])
         assert abs(h["max_N"] - b["max_N"]) < 0.02 * h["max_N"]
         assert abs(h["min_N"] - b["min_N"]) < 0.02 * h["max_N"]
+
+
+@pytest.mark.slow
+def test_annex_a_line_is_long_enough():
+    # Clause 8: the analysis section must not be influenced by start-up transients or end
+    # effects. Ten more spans (a longer run-in and run-out) change the clause-9 values of the
+    # stitched line — the one most sensitive to its run-in (docs/validation.md) — by less than
+    # the discretisation criterion above.
+    sc = load_scenario(scenarios_dir() / "annexA_id3.yaml").scenario
+    uniform = sc.catenary.uniform
+    longer = sc.model_copy(
+        update={
+            "catenary": sc.catenary.model_copy(
+                update={"uniform": uniform.model_copy(update={"n_spans": uniform.n_spans + 10})}
+            )
+        }
+    )
+    base, long_ = _results(sc), _results(longer)
+    for b, h in zip(base, long_, strict=True):
+        for key in ("std_N", "std_0_5_N", "std_5_20_N", "std_0_20_N"):
+            assert abs(h[key] - b[key]) < 0.02 * h[key], (b["index"], key, b[key], h[key])
