@@ -8,6 +8,10 @@ from ocl_sim import pipeline as pl
 from ocl_sim.paths import scenarios_dir
 from ocl_sim.scenario_io import load_scenario
 
+#: The discretisation criterion: relative change of every σ [-].
+SIGMA_RTOL = 0.02
+SIGMA_KEYS = ("std_N", "std_0_5_N", "std_5_20_N", "std_0_20_N")
+
 
 def _results(scenario):
     prep = pl.prepare(scenario)
@@ -15,23 +19,31 @@ def _results(scenario):
     return pl.postprocess(sim.series, scenario, prep.equilibrium.model, prep.plan)
 
 
+def _scenario(name):
+    return load_scenario(scenarios_dir() / f"{name}.yaml").scenario
+
+
+def _with_solver(sc, **changes):
+    return sc.model_copy(update={"solver": sc.solver.model_copy(update=changes)})
+
+
+def _assert_sigmas_close(base, other):
+    for b, h in zip(base, other, strict=True):
+        for key in SIGMA_KEYS:
+            assert abs(h[key] - b[key]) < SIGMA_RTOL * h[key], (b["index"], key, b[key], h[key])
+
+
 @pytest.mark.slow
 def test_halving_element_and_step_changes_sigma_by_less_than_2_percent():
-    sc = load_scenario(scenarios_dir() / "annexA_id1.yaml").scenario
-    fine = sc.model_copy(
-        update={
-            "solver": sc.solver.model_copy(
-                update={
-                    "element_length_m": sc.solver.element_length_m / 2,
-                    "time_step_s": sc.solver.time_step_s / 2,
-                }
-            )
-        }
+    sc = _scenario("annexA_id1")
+    fine = _with_solver(
+        sc,
+        element_length_m=sc.solver.element_length_m / 2,
+        time_step_s=sc.solver.time_step_s / 2,
     )
     base, half = _results(sc), _results(fine)
+    _assert_sigmas_close(base, half)
     for b, h in zip(base, half, strict=True):
-        for key in ("std_N", "std_0_5_N", "std_5_20_N", "std_0_20_N"):
-            assert abs(h[key] - b[key]) < 0.02 * h[key], (b["index"], key, b[key], h[key])
         assert abs(h["mean_N"] - b["mean_N"]) < 0.5
 
 
@@ -39,22 +51,15 @@ def test_halving_element_and_step_changes_sigma_by_less_than_2_percent():
 def test_default_contact_stiffness_is_converged():
     # The A.3 pantograph models have no contact compliance: the penalty spring must be stiff
     # enough that doubling it changes the clause-9 values by less than the discretisation
-    # criterion above (docs/validation.md, contact stiffness). annexA_id2 (320 km/h) is the
-    # case most sensitive to it.
-    sc = load_scenario(scenarios_dir() / "annexA_id2.yaml").scenario
-    stiffer = sc.model_copy(
-        update={
-            "solver": sc.solver.model_copy(
-                update={"contact_stiffness_N_m": 2.0 * sc.solver.contact_stiffness_N_m}
-            )
-        }
-    )
+    # criterion (docs/validation.md, contact stiffness). annexA_id2 (320 km/h) is the case
+    # most sensitive to it.
+    sc = _scenario("annexA_id2")
+    stiffer = _with_solver(sc, contact_stiffness_N_m=2.0 * sc.solver.contact_stiffness_N_m)
     base, stiff = _results(sc), _results(stiffer)
+    _assert_sigmas_close(base, stiff)
     for b, h in zip(base, stiff, strict=True):
-        for key in ("std_N", "std_0_5_N", "std_5_20_N", "std_0_20_N"):
-            assert abs(h[key] - b[key]) < 0.02 * h[key], (b["index"], key, b[key], h[key])
-        assert abs(h["max_N"] - b["max_N"]) < 0.02 * h["max_N"]
-        assert abs(h["min_N"] - b["min_N"]) < 0.02 * h["max_N"]
+        assert abs(h["max_N"] - b["max_N"]) < SIGMA_RTOL * h["max_N"]
+        assert abs(h["min_N"] - b["min_N"]) < SIGMA_RTOL * h["max_N"]
 
 
 @pytest.mark.slow
@@ -62,8 +67,8 @@ def test_annex_a_line_is_long_enough():
     # Clause 8: the analysis section must not be influenced by start-up transients or end
     # effects. Ten more spans (a longer run-in and run-out) change the clause-9 values of the
     # stitched line — the one most sensitive to its run-in (docs/validation.md) — by less than
-    # the discretisation criterion above.
-    sc = load_scenario(scenarios_dir() / "annexA_id3.yaml").scenario
+    # the discretisation criterion.
+    sc = _scenario("annexA_id3")
     uniform = sc.catenary.uniform
     longer = sc.model_copy(
         update={
@@ -72,7 +77,4 @@ def test_annex_a_line_is_long_enough():
             )
         }
     )
-    base, long_ = _results(sc), _results(longer)
-    for b, h in zip(base, long_, strict=True):
-        for key in ("std_N", "std_0_5_N", "std_5_20_N", "std_0_20_N"):
-            assert abs(h[key] - b[key]) < 0.02 * h[key], (b["index"], key, b[key], h[key])
+    _assert_sigmas_close(_results(sc), _results(longer))
