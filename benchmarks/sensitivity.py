@@ -135,6 +135,9 @@ def cmd_table(args) -> int:
             continue
         by_case.setdefault(r["scenario"], {})[r["variant"]] = r
     variants = [v for v in VARIANTS if any(v in c for c in by_case.values())]
+    if args.variants:
+        keep = set(args.variants.split(","))
+        variants = [v for v in variants if v in keep or v == "base"]
     lines = []
     for case, runs in by_case.items():
         if "base" not in runs:
@@ -219,6 +222,7 @@ def main(argv=None) -> int:
     r.add_argument("--force", action="store_true", help="rerun runs already written")
     t = sub.add_parser("table")
     t.add_argument("out")
+    t.add_argument("--variants", help="comma-separated columns to show (default: all)")
     c = sub.add_parser("cases")
     c.add_argument("out")
     c.add_argument("--variant", default="base")

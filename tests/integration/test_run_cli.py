@@ -62,7 +62,7 @@ def test_annex_a_id1_writes_the_contract(tmp_path):
     assert not any(n.startswith(".") for n in names)
     s = read_summary(folder / "summary.json")
     assert all(k in s for k in SUMMARY_KEYS)
-    assert s["analysis_section_m"] == [550.0, 1100.0]
+    assert s["analysis_section_m"] == [1100.0, 1650.0]  # middle 10 of 50 spans
     assert s["filter"]["order"] == 6 and s["filter"]["zero_phase"] is True
     assert [p["index"] for p in s["pantographs"]] == [1, 2]
     for p in s["pantographs"]:
@@ -78,7 +78,7 @@ def test_annex_a_id1_writes_the_contract(tmp_path):
     ts = read_timeseries(folder / "timeseries.h5")
     assert ts.contact_force_N.shape[0] == 2
     assert np.isfinite(ts.contact_force_N).all()
-    assert ts.support_displacement_m.shape == (29, ts.time_s.size)
+    assert ts.support_displacement_m.shape == (49, ts.time_s.size)  # 51 supports, anchors out
 
 
 def test_progress_bar_only_after_a_second():
