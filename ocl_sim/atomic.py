@@ -1,10 +1,12 @@
-"""Atomic results folders: a run writes into a hidden temporary folder and moves it into place.
+"""Atomic results: folders (a run writes into a hidden temporary folder and moves it into place)
+and single files (a temporary file beside the target and one rename).
 
 An interrupted or failed run leaves at most a hidden ``.tmp-*`` folder, never something that
 looks like a result.
 """
 
 import contextlib
+import os
 import shutil
 import tempfile
 from collections.abc import Iterator
@@ -39,3 +41,19 @@ def atomic_folder(final: Path) -> Iterator[Path]:
     work.rename(final)
     if old is not None:
         shutil.rmtree(old, ignore_errors=True)
+
+
+def write_text_atomic(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` through a temporary file beside it and one rename.
+
+    Readers see the old file or the new one, never a part; on an error the old file stays
+    and the temporary file is removed.
+    """
+    fd, tmp = tempfile.mkstemp(prefix=f".tmp-{path.name}-", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise

@@ -11,27 +11,15 @@ in one rename; on any error nothing is written.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
+from ocl_sim.atomic import write_text_atomic
 from ocl_sim.errors import ScenarioError
 
 __all__ = ["RUN_FILES", "rerender_report"]
 
 #: Files a run folder must hold to re-render its report.
 RUN_FILES = ("scenario.resolved.yaml", "summary.json", "timeseries.h5")
-
-
-def _write_atomic(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(prefix=f".tmp-{path.name}-", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def rerender_report(run_dir: Path, date: str | None = None) -> Path:
@@ -89,5 +77,5 @@ def rerender_report(run_dir: Path, date: str | None = None) -> Path:
     prep = prepare(loaded.scenario)
     html = render_run_report(loaded, prep, summary, series, date=date, rerendered=True)
     target = run_dir / "report.html"
-    _write_atomic(target, html)
+    write_text_atomic(target, html)
     return target
