@@ -32,6 +32,8 @@ def test_rerender_reproduces_the_report_of_the_run(run_folder):
     assert len(again) == pytest.approx(len(original), rel=0.01)
     assert again.count("<svg") == original.count("<svg") > 0
     assert not [p for p in run_folder.iterdir() if p.name.startswith(".tmp-")]
+    mode = (run_folder / "report.html").stat().st_mode & 0o777
+    assert mode == (run_folder / "summary.json").stat().st_mode & 0o777  # not mkstemp's 0600
 
 
 def test_incomplete_folder_exits_2_and_writes_nothing(tmp_path):
