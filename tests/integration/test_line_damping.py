@@ -9,6 +9,7 @@ from ocl_sim import pipeline as pl
 from ocl_sim.paths import scenarios_dir
 from ocl_sim.scenario_io import load_scenario
 from ocl_sim.solve.dynamic import LineSystem
+from ocl_sim.standards.tables import rayleigh_damping
 
 
 @pytest.mark.parametrize("case", ["annexA_id1", "annexA_id3", "annexA_id5"])
@@ -21,9 +22,10 @@ def test_modal_damping_of_the_assembled_line_is_that_of_a21(case):
     omega = np.sqrt(lam)
     zeta = np.einsum("ik,ik->k", phi, C @ phi) / (2 * omega * np.einsum("ik,ik->k", phi, M @ phi))
     assert np.all((omega / (2 * np.pi) > 1.0) & (omega / (2 * np.pi) < 3.0))
+    lo, hi = rayleigh_damping().target_damping_ratio  # A.2.1: 0,1 % to 0,15 %
     if case == "annexA_id1":
         # AC simple: the messenger-support dampers (1000 N·s/m, Table A.1) add to the line's
         # own damping; the rate must not fall below A.2.1's.
-        assert np.all(zeta >= 1.0e-3), zeta
+        assert np.all(zeta >= lo), zeta
     else:
-        assert np.all((zeta >= 1.0e-3) & (zeta <= 1.5e-3)), zeta
+        assert np.all((zeta >= lo) & (zeta <= hi)), zeta
