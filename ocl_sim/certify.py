@@ -158,18 +158,10 @@ def _key_figures_dynamic(summary: dict) -> list[dict]:
 
 def _line_facts(scenario) -> dict[str, Any]:
     """What 10.3 compares: configuration of line and train, speed, frequency range."""
-    from ocl_sim.characteristics import wave_characteristics
+    from ocl_sim.characteristics import scenario_wave_characteristics
 
     wires = scenario.catenary.wires
-    waves = wave_characteristics(
-        (wires.contact.tension_N, wires.contact.mass_per_length_kg_m),
-        (wires.messenger.tension_N, wires.messenger.mass_per_length_kg_m),
-        scenario.operation.speed_kmh,
-        contact_count=wires.contact.count,
-        stitch=(wires.stitch.tension_N, wires.stitch.mass_per_length_kg_m)
-        if wires.stitch
-        else None,
-    )
+    waves = scenario_wave_characteristics(scenario)
     panto = [scenario.pantographs[t.pantograph] for t in scenario.operation.train]
     return {
         "catenary": scenario.catenary.name,

@@ -101,3 +101,23 @@ def wave_characteristics(
         reflection=r,
         amplification=r / alpha if alpha > 0 else math.inf,
     )
+
+
+def scenario_wave_characteristics(scenario) -> WaveCharacteristics:
+    """:func:`wave_characteristics` of a scenario's catenary wires at its speed.
+
+    Parameters
+    ----------
+    scenario
+        A :class:`~ocl_sim.spec.scenario.Scenario` (the catenary's wire data, the speed).
+    """
+    wires = scenario.catenary.wires
+    return wave_characteristics(
+        (wires.contact.tension_N, wires.contact.mass_per_length_kg_m),
+        (wires.messenger.tension_N, wires.messenger.mass_per_length_kg_m),
+        scenario.operation.speed_kmh,
+        contact_count=wires.contact.count,
+        stitch=(wires.stitch.tension_N, wires.stitch.mass_per_length_kg_m)
+        if wires.stitch
+        else None,
+    )

@@ -5,7 +5,7 @@ from dataclasses import dataclass
 from ocl_sim.characteristics import (
     RECOMMENDED_SPEED_FRACTION,
     WaveCharacteristics,
-    wave_characteristics,
+    scenario_wave_characteristics,
 )
 from ocl_sim.model.model import Model
 from ocl_sim.spec.scenario import Scenario
@@ -54,7 +54,6 @@ class ModelSummary:
 
 def model_summary(model: Model, scenario: Scenario) -> ModelSummary:
     """Summarise a compiled model (``ocl compile``)."""
-    wires = scenario.catenary.wires
     roles: dict[str, int] = {}
     for wire in model.wires:
         roles[wire.role] = roles.get(wire.role, 0) + 1
@@ -66,13 +65,5 @@ def model_summary(model: Model, scenario: Scenario) -> ModelSummary:
         supports=int(model.supports.x_m.size),
         tension_lengths=len(model.tension_lengths),
         wires=roles,
-        waves=wave_characteristics(
-            (wires.contact.tension_N, wires.contact.mass_per_length_kg_m),
-            (wires.messenger.tension_N, wires.messenger.mass_per_length_kg_m),
-            scenario.operation.speed_kmh,
-            contact_count=wires.contact.count,
-            stitch=(wires.stitch.tension_N, wires.stitch.mass_per_length_kg_m)
-            if wires.stitch
-            else None,
-        ),
+        waves=scenario_wave_characteristics(scenario),
     )
