@@ -197,6 +197,7 @@ def run_case(case: Case, output_dir: str) -> dict[str, Any]:
         "scenario_file": case.path,
         "table": None,
         "failed": [],
+        "passed_only_at_printed_precision": [],
         "key_figures": None,
         "report": None,
     }
@@ -220,6 +221,7 @@ def run_case(case: Case, output_dir: str) -> dict[str, Any]:
                 verdict=result["verdict"],
                 checks_total=len(checks),
                 checks_passed=sum(1 for c in checks if c["passed"]),
+                checks_passed_strict=sum(1 for c in checks if c["passed"]),  # no rounding
                 failed=[
                     f"{c['quantity']} at {c['x_m']:.2f} m: {c['value']:.4g} vs "
                     f"{c['reference']:.4g} ({c['tolerance']})"
@@ -237,16 +239,23 @@ def run_case(case: Case, output_dir: str) -> dict[str, Any]:
 
             entry["input_sha256"] = input_sha256(sc)
         else:
-            from ocl_sim.pipeline import run_scenario
+            from ocl_sim.pipeline import check_counts, run_scenario, shown_decimals, with_strict
 
             res = run_scenario(loaded, out, progress=False)
             s = res.summary
-            checks = s["checks"]
+            checks = [with_strict(c) for c in s["checks"]]
             entry.update(
                 table=", ".join(sorted({c["clause"] for c in checks})) or None,
                 verdict=s["verdict"],
-                checks_total=len(checks),
-                checks_passed=sum(1 for c in checks if c["passed"]),
+                verdict_strict=s.get("verdict_strict"),
+                **check_counts(checks),
+                passed_only_at_printed_precision=[
+                    f"{c['quantity']} pantograph {c['pantograph']}: {c['value']:.2f} shows as "
+                    f"{c['shown']:.{shown_decimals(c)}f}, in [{c['lower']:g}, {c['upper']:g}] "
+                    "only at the printed precision"
+                    for c in checks
+                    if c["passed"] and not c["passed_strict"]
+                ],
                 failed=[
                     f"{c['quantity']} pantograph {c['pantograph']}: {c['value']:.2f} not in "
                     f"[{c['lower']:g}, {c['upper']:g}]"
@@ -261,7 +270,13 @@ def run_case(case: Case, output_dir: str) -> dict[str, Any]:
             if sc.validation.dynamic.kind == "line_test":
                 entry["table"] = entry["table"] or f"Table {sc.validation.dynamic.table}"
     except OclError as exc:
-        entry.update(verdict="error", error=str(exc), checks_total=0, checks_passed=0)
+        entry.update(
+            verdict="error",
+            error=str(exc),
+            checks_total=0,
+            checks_passed=0,
+            checks_passed_strict=0,
+        )
     entry["passed"] = entry.get("verdict") == "pass"
     entry["duration_s"] = time.perf_counter() - t0
     return entry
@@ -424,9 +439,15 @@ def write_certificate(
         results[entry["id"]] = entry
         if echo is not None:
             word = entry["verdict"].upper() if entry["verdict"] != "none" else "NOT ASSESSED"
+            strict = entry.get("checks_passed_strict", entry["checks_passed"])
+            both = (
+                f" at printed precision, {strict}/{entry['checks_total']} strictly"
+                if strict != entry["checks_passed"]
+                else ""
+            )
             echo(
                 f"{entry['id']:<22} {word:<13} {entry['checks_passed']}/{entry['checks_total']}"
-                f" checks  ({entry['duration_s']:.0f} s)"
+                f" checks{both}  ({entry['duration_s']:.0f} s)"
             )
 
     if n <= 1 or len(cases) <= 1:

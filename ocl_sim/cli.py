@@ -191,6 +191,14 @@ def run(
     address: Annotated[
         str | None, typer.Option("--address", help="Batch: dask scheduler (tcp://host:8786).")
     ] = None,
+    check_convergence: Annotated[
+        bool,
+        typer.Option(
+            "--check-convergence",
+            help="After the run, rerun at half the time step and at half the element length "
+            "and report the change of every clause-9 value (OUTPUT/<name>/convergence.json).",
+        ),
+    ] = False,
 ) -> None:
     """Dynamic run (clauses 8, 9, 11): the pantographs pass the line at speed.
 
@@ -198,12 +206,22 @@ def run(
     and report.txt. Exit status 0 when every check passed (or there were none), 1 when a check
     failed, 2 for bad input, 3 for a solver failure. Every scenario is loaded and validated
     before the first one runs. With a folder, --jobs or --executor: a batch (every scenario
-    under the folders, in parallel; see docs/sweeps.md).
+    under the folders, in parallel; see docs/sweeps.md). --check-convergence (not in a batch):
+    two more passages per scenario, at solver.time_step_s/2 and solver.element_length_m/2 with
+    the run's uplift, printed as a table and written to convergence.json; verdict and exit
+    status stay those of the run (docs/results.md).
     """
-    from ocl_sim.pipeline import run_scenario, verdict
+    from ocl_sim.pipeline import check_counts, run_scenario, shown_decimals, verdict, with_strict
     from ocl_sim.scenario_io import load_scenario
 
     if jobs is not None or executor != "local" or address or any(p.is_dir() for p in scenarios):
+        if check_convergence:
+            typer.echo(
+                "--check-convergence runs scenario files one after the other: not with a "
+                "folder, --jobs, --executor or --address",
+                err=True,
+            )
+            raise typer.Exit(2)
         # batch mode (docs/sweeps.md): folders searched for scenarios, run in parallel, a
         # failing scenario does not stop the others; exit status: the highest of the runs
         from ocl_sim.sweep import batch_command
@@ -228,19 +246,48 @@ def run(
         summary = result.summary
         failed = [c for c in summary["checks"] if not c["passed"]]
         verdicts.append(verdict(summary["checks"]))
-        typer.echo(
-            f"{summary['scenario']}: {summary['verdict']} "
-            f"({len(summary['checks']) - len(failed)}/{len(summary['checks'])} checks passed)"
-            f"  -> {result.folder}"
+        counts = check_counts(summary["checks"])
+        n, n_pass, n_strict = (
+            counts["checks_total"],
+            counts["checks_passed"],
+            counts["checks_passed_strict"],
         )
+        both = (
+            f"{n_pass}/{n} checks passed at printed precision, {n_strict}/{n} strictly; "
+            f"strict verdict: {verdict(summary['checks'], strict=True)}"
+            if n_strict != n_pass
+            else f"{n_pass}/{n} checks passed"
+        )
+        typer.echo(f"{summary['scenario']}: {summary['verdict']} ({both})  -> {result.folder}")
         for c in failed:
             typer.echo(
                 f"  FAIL {c['quantity']} pantograph {c['pantograph']}: {c['value']:.2f} "
                 f"not in [{c['lower']:g}, {c['upper']:g}] ({c['clause']})"
             )
+        for c in map(with_strict, summary["checks"]):
+            if c["passed"] and not c["passed_strict"]:
+                typer.echo(
+                    f"  ROUNDED {c['quantity']} pantograph {c['pantograph']}: {c['value']:.2f} "
+                    f"shows as {c['shown']:.{shown_decimals(c)}f}, within "
+                    f"[{c['lower']:g}, {c['upper']:g}] only at the precision the table prints "
+                    f"({c['clause']})"
+                )
         for note in summary["run"].get("advisories", []):
             typer.echo(f"  note: {note}")
+        if check_convergence:
+            _check_convergence(item, result, quiet)
     raise typer.Exit(1 if "fail" in verdicts else 0)
+
+
+def _check_convergence(item, result, quiet: bool) -> None:
+    """``ocl run --check-convergence``: reruns at Δt/2 and Δl/2 (ocl_sim.convergence)."""
+    from ocl_sim.convergence import check_convergence, convergence_table_text, write_convergence
+
+    conv = check_convergence(
+        item.scenario, result.summary["pantographs"], result.forces_N, progress=not quiet
+    )
+    typer.echo(convergence_table_text(conv), nl=False)
+    typer.echo(f"  wrote {write_convergence(conv, result.folder)}")
 
 
 @app.command()
@@ -344,19 +391,29 @@ def envelope(
         Path | None,
         typer.Option(
             "--validated",
-            help="Folder of passed line-test runs (*/summary.json) or with certificate.json "
-            "(default: the shipped line tests annexB1, annexB2).",
+            help="Results that validate: an ocl certify folder (certificate.json) or ocl run "
+            "folders (*/summary.json); only line tests whose checks pass count (default: "
+            "./certificate if it holds certificate.json, else nothing is validated).",
         ),
     ] = None,
 ) -> None:
     """Limits of validation (clause 10.3): is SCENARIO within those of a validated case?
 
-    Compares speed (validation speed + 5 % of the contact wire's wave speed), the numbers of
-    contact, messenger and stitch wires, the pantograph configuration, one vs several
-    pantographs and the frequency range, and says why not where not. Exit status 0 within,
-    1 outside, 2 bad input.
+    A validated case is a line test (clause 10.2) whose results pass: from --validated DIR (the
+    output of ocl certify -o DIR, or ocl run folders), by default from ./certificate (ocl
+    certify's default output) where it exists. Without results nothing is validated: run
+    ocl certify -o DIR, then ocl envelope SCENARIO --validated DIR. A failed line test is listed
+    as not validated with its failed checks. Compares speed (validation speed + 5 % of the
+    contact wire's wave speed), the numbers of contact, messenger and stitch wires, the
+    pantograph configuration, one vs several pantographs and the frequency range, and says why
+    not where not. Exit status 0 within, 1 outside (also when nothing is validated), 2 bad input.
     """
-    from ocl_sim.envelope import assess_envelope, scenario_facts, validated_domains
+    from ocl_sim.envelope import (
+        HOW_TO_VALIDATE,
+        assess_envelope,
+        scenario_facts,
+        validated_domains,
+    )
     from ocl_sim.scenario_io import load_scenario
 
     try:
@@ -365,7 +422,7 @@ def envelope(
     except OclError as exc:
         _fail(exc)
     for note in notes:
-        typer.echo(f"note: {note}")
+        typer.echo(note)
     res = assess_envelope(facts, domains)
     for case in res["cases"]:
         state = "within" if case["within"] else "outside"
@@ -375,7 +432,10 @@ def envelope(
         for why in case["reasons"]:
             typer.echo(f"  - {why}")
     if not domains:
-        typer.echo("no validated case (a passed line test, clause 10.2)")
+        typer.echo(
+            "no validated case: only a line test (clause 10.2) whose results pass validates; "
+            + HOW_TO_VALIDATE
+        )
     typer.echo(
         f"{facts['name']}: {'WITHIN' if res['within'] else 'OUTSIDE'} the limits of validation "
         "(10.3)" + (f" of {', '.join(res['covered_by'])}" if res["covered_by"] else "")

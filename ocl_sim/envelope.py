@@ -18,8 +18,11 @@ of the pantograph spacing, of the static and aerodynamic forces, of wire tempera
 contact-wire height are accepted (10.3.3, 10.3.4) and not compared.
 
 The comparison is pure (:func:`scenario_facts`, :func:`within_domain`, :func:`assess_envelope`);
-:func:`validated_domains` reads the validated cases from a folder of ``ocl run`` results or an
-``ocl certify`` certificate, or takes the shipped line tests.
+:func:`validated_domains` reads the validated cases from results: an ``ocl certify`` folder
+(``certificate.json``) or ``ocl run`` folders. Only a line test whose results pass is a
+validated case (10.2, Figure 1); a scenario is never validated by itself. Without a folder
+the certificate in ``./certificate`` (the default output of ``ocl certify``) is read where it
+exists; otherwise nothing is validated.
 """
 
 from __future__ import annotations
@@ -31,6 +34,8 @@ from pathlib import Path
 from typing import Any
 
 __all__ = [
+    "DEFAULT_CERTIFICATE_DIR",
+    "HOW_TO_VALIDATE",
     "SHIPPED_LINE_TESTS",
     "SPEED_ALLOWANCE_WAVE_FRACTION",
     "assess_envelope",
@@ -42,8 +47,16 @@ __all__ = [
 
 #: Clause 10.3.4: the speed may rise by this share of the contact wire's wave speed.
 SPEED_ALLOWANCE_WAVE_FRACTION = 0.05
-#: The shipped line tests (clause 10.2, Annex B), the default validated cases.
+#: The shipped line tests (clause 10.2, Annex B) of the validation suite (``ocl certify``); they
+#: validate only through results that pass.
 SHIPPED_LINE_TESTS = ("annexB1", "annexB2")
+#: Where ``validated_domains(None)`` looks for a certificate: ``ocl certify``'s default output.
+DEFAULT_CERTIFICATE_DIR = Path("certificate")
+#: How to obtain validated cases (printed when there are none).
+HOW_TO_VALIDATE = (
+    "run `ocl certify -o DIR` (its suite includes the line tests "
+    f"{', '.join(SHIPPED_LINE_TESTS)}), then `ocl envelope SCENARIO --validated DIR`"
+)
 
 
 def scenario_facts(scenario) -> dict[str, Any]:
@@ -177,43 +190,98 @@ def _load(path: Path):
     return load_scenario(path).scenario
 
 
-def validated_domains(validated: Path | None = None) -> tuple[list[dict[str, Any]], list[str]]:
-    """Limits of the validated cases, and notes on what was skipped.
+def _not_validated(name: str, verdict: Any, total: int, passed: int, error: Any = None) -> str:
+    """The line saying why a line-test case with results is not a validated case."""
+    if verdict == "error":
+        return f"{name}: not validated: the run failed ({error})"
+    if verdict == "none" or not total:
+        return f"{name}: not validated: no checks (not assessed)"
+    return f"{name}: not validated: {total - passed} of {total} checks fail"
 
-    ``validated``: a folder with ``certificate.json`` (its passed line-test cases, from their
-    ``facts``) or with run folders (``*/summary.json`` whose verdict is ``pass`` and whose
-    target is a line test; the facts from the run's ``scenario.resolved.yaml``). ``None``: the
-    shipped line tests (``annexB1``, ``annexB2``) by their scenarios — what the certificate
-    would cover if they pass (their verdicts are not checked then).
+
+def validated_domains(validated: Path | None = None) -> tuple[list[dict[str, Any]], list[str]]:
+    """Limits of the validated cases, and lines on where they come from and what was skipped.
+
+    Only a line-test case (10.2) whose results pass is a validated case; a failed one gives a
+    line ``"<id>: not validated: N of M checks fail"``.
+
+    ``validated``: a folder with ``certificate.json`` (``ocl certify``: its line-test cases
+    that passed, with their ``facts``), one run folder or a folder of run folders (``ocl run``:
+    ``summary.json`` whose verdict is ``pass`` and whose target is a line test; the facts from
+    the run's ``scenario.resolved.yaml``, which must be the one ``summary.json`` was computed
+    from). ``None``: :data:`DEFAULT_CERTIFICATE_DIR` (``./certificate``, where ``ocl certify``
+    writes by default) if it holds ``certificate.json``; otherwise there are no results and
+    nothing is validated (no domains, and a line saying how to get them).
+
+    Raises
+    ------
+    ScenarioError
+        ``validated`` is not a folder (exit status 2).
     """
     notes: list[str] = []
     if validated is None:
-        from ocl_sim.paths import scenarios_dir
-
-        out = []
-        for name in SHIPPED_LINE_TESTS:
-            sc = _load(scenarios_dir() / f"{name}.yaml")
-            out.append(domain_from_facts(scenario_facts(sc), name))
-        notes.append(
-            "validated cases: the shipped line tests by their scenarios (pass --validated DIR "
-            "to use the results of passed runs)"
-        )
-        return out, notes
+        if not (DEFAULT_CERTIFICATE_DIR / "certificate.json").is_file():
+            notes.append(
+                "no results given (--validated DIR) and no "
+                f"./{DEFAULT_CERTIFICATE_DIR}/certificate.json: nothing is validated without "
+                "the results of passed line tests (clause 10.2)"
+            )
+            return [], notes
+        validated = DEFAULT_CERTIFICATE_DIR
     validated = Path(validated)
+    if not validated.is_dir():
+        from ocl_sim.errors import ScenarioError
+
+        raise ScenarioError(
+            f"{validated}: not a folder; expected the output of ocl certify (certificate.json) "
+            "or ocl run folders (summary.json)"
+        )
     cert = validated / "certificate.json"
     if cert.is_file():
+        from ocl_sim import __version__
+
         data = json.loads(cert.read_text(encoding="utf-8"))
+        tool = data.get("tool") or {}
+        notes.append(
+            f"validated cases from {cert} (ocl certify of {data.get('date', '?')}, "
+            f"{tool.get('name', 'ocl-sim')} {tool.get('version', '?')})"
+        )
+        if tool.get("version") not in (None, __version__):
+            notes.append(
+                f"the certificate was made by version {tool.get('version')}, this is "
+                f"{__version__}: certify again to validate this version"
+            )
         out = []
         for c in data.get("cases", []):
             if c.get("kind") != "line_test":
                 continue
-            if not c.get("passed") or "facts" not in c:
-                notes.append(f"{c.get('id')}: line test not passed, not a validated case")
+            name = str(c.get("id"))
+            if not c.get("passed") or c.get("verdict", "pass") != "pass":
+                notes.append(
+                    _not_validated(
+                        name,
+                        c.get("verdict"),
+                        int(c.get("checks_total") or 0),
+                        int(c.get("checks_passed") or 0),
+                        c.get("error"),
+                    )
+                )
                 continue
-            out.append(domain_from_facts(c["facts"], str(c.get("id"))))
+            if "facts" not in c:
+                notes.append(f"{name}: not validated: no facts of its line in the certificate")
+                continue
+            out.append(domain_from_facts(c["facts"], name))
         return out, notes
+    if (validated / "summary.json").is_file():
+        summaries = [validated / "summary.json"]
+    else:
+        summaries = sorted(validated.glob("*/summary.json"))
+    if not summaries:
+        notes.append(f"{validated}: no certificate.json and no run folder (*/summary.json)")
+        return [], notes
+    notes.append(f"validated cases from the run folders in {validated}")
     out = []
-    for summary in sorted(validated.glob("*/summary.json")):
+    for summary in summaries:
         data = json.loads(summary.read_text(encoding="utf-8"))
         name = summary.parent.name
         resolved = summary.parent / "scenario.resolved.yaml"
@@ -224,8 +292,25 @@ def validated_domains(validated: Path | None = None) -> tuple[list[dict[str, Any
         if sc.validation.dynamic.kind != "line_test":
             notes.append(f"{name}: not a line test (10.2), not a validated case")
             continue
+        if "input_sha256" in data:
+            from ocl_sim.pipeline import input_sha256
+
+            if data["input_sha256"] != input_sha256(sc):
+                notes.append(
+                    f"{name}: not validated: scenario.resolved.yaml is not the one summary.json "
+                    "was computed from"
+                )
+                continue
+        checks = data.get("checks") or []
         if data.get("verdict") != "pass":
-            notes.append(f"{name}: verdict {data.get('verdict')!r}, not a validated case")
+            notes.append(
+                _not_validated(
+                    name,
+                    data.get("verdict"),
+                    len(checks),
+                    sum(1 for c in checks if c.get("passed")),
+                )
+            )
             continue
         out.append(domain_from_facts(scenario_facts(sc), name))
     return out, notes

@@ -42,7 +42,11 @@ from ocl_sim.spec.scenario import Scenario
 
 __all__ = [
     "MEAN_FORCE_TOLERANCE_N",
+    "ADVISORY_FREQUENCY_HZ",
+    "ADVISORY_PERIOD_ERROR",
     "ADVISORY_RUN_IN_SPANS",
+    "ADVISORY_TRAVEL_PER_STEP_ELEMENTS",
+    "PRECISION_RULE",
     "MIN_RUN_IN_SPANS",
     "Prepared",
     "RunPlan",
@@ -50,17 +54,23 @@ __all__ = [
     "analysis_section_m",
     "assess",
     "build_summary",
+    "check_counts",
+    "compare_reference",
+    "discretisation_advisories",
     "dynamic_settings",
     "pantograph_inputs",
+    "period_error_coefficient",
     "plan_run",
     "postprocess",
     "prepare",
     "report_text",
     "run_scenario",
+    "shown_decimals",
     "simulate_scenario",
     "support_points",
     "target_mean_forces_N",
     "verdict",
+    "with_strict",
 ]
 
 #: Shortest run-in of every pantograph before the analysis section [spans] (see docs/dynamic.md).
@@ -69,6 +79,21 @@ MIN_RUN_IN_SPANS = 3.0
 #: stitched line a run-in of 4.5 / 6.5 spans raised the leading pantograph's σ by 4 / 3 %,
 #: 11.5 spans left it within 1 % of a line twice as long (docs/validation.md, section 2.3).
 ADVISORY_RUN_IN_SPANS = 10.0
+#: Travel of the contact point per time step above which a run gets an advisory [element
+#: lengths] (5.1, 9.2): the force moving over the mesh excites the line at the element-passing
+#: frequency ``v/l_e``, a mesh artefact; travel ``v·Δt`` up to ``l_e/2`` keeps that frequency
+#: at or below the Nyquist frequency ``1/(2Δt)`` of the step (every element carries the load
+#: at two steps or more), beyond it the excitation aliases to ``|v/l_e − k/Δt|``, which can
+#: fall into 0–20 Hz, and beyond ``l_e`` whole elements are skipped
+#: (:func:`discretisation_advisories`).
+ADVISORY_TRAVEL_PER_STEP_ELEMENTS = 0.5
+#: Highest frequency of interest [Hz] (9.2, 11.3: results in 0–20 Hz).
+ADVISORY_FREQUENCY_HZ = 20.0
+#: Relative period error of the time integration at :data:`ADVISORY_FREQUENCY_HZ` above which a
+#: run gets an advisory [-]: Newmark average acceleration, ``ΔT/T ≈ (ωΔt)²/12``, needs
+#: ``2π/√(12·0.01)`` = 18.1 steps per 20 Hz period (Δt ≤ 2.76 ms); HHT-α with α = −1/3
+#: ``ΔT/T ≈ (ωΔt)²/8``, 22.2 steps (Δt ≤ 2.25 ms); see :func:`period_error_coefficient`.
+ADVISORY_PERIOD_ERROR = 0.01
 #: Clearance of the leading pantograph from the last anchor when the run ends [spans].
 END_CLEARANCE_SPANS = 1.0
 #: Simulated time after the last pantograph leaves the analysis section [s] (end transients
@@ -195,7 +220,8 @@ class RunPlan:
     end_clearance_m
         Distance of the leading pantograph from the end of the line when the run stops [m].
     advisories
-        Notes on the plan that are not errors (a short run-in, clause 8).
+        Notes on the plan that are not errors (a short run-in, clause 8; a time step too
+        coarse for the mesh or for 0–20 Hz, :func:`discretisation_advisories`).
     """
 
     speed_m_s: float
@@ -213,7 +239,116 @@ class RunPlan:
         return tuple(self.leading_x0_m - d for d in self.distances_m)
 
 
-def plan_run(model: Model, scenario: Scenario) -> RunPlan:
+def period_error_coefficient(hht_alpha: float = 0.0) -> float:
+    """Leading coefficient ``c`` of the relative period error ``ΔT/T ≈ c·(ωΔt)²`` of the solver.
+
+    The solver integrates with HHT-α (:mod:`ocl_sim.solve.dynamic`; ``β = (1 − α)²/4``,
+    ``γ = 1/2 − α``); ``α = 0`` is Newmark's average acceleration (``solver.integrator:
+    newmark``). For the undamped oscillator its recurrence turns by ``Ω̄`` per step instead of
+    ``Ω = ωΔt``, and ``ΔT/T = Ω/Ω̄ − 1``:
+
+    * ``α = 0``: ``cos Ω̄ = 1 − Ω²/(2(1 + Ω²/4))``, so ``ΔT/T = Ω²/12 + O(Ω⁴)`` (the
+      trapezoidal rule's period elongation; Hughes, *The Finite Element Method*, 9.3);
+    * ``α ∈ [−1/3, 0]``: the leading term of the period error from the phase of the
+      amplification matrix's complex eigenvalues, ``c = 1/12 − α/4 − 3α²/8`` (1/8 at
+      ``α = −1/3``). This quadratic was read off the eigenvalues computed at small ``Ω``, not
+      taken from a reference: ``tests/unit/solve/test_discretisation_advisory.py`` checks it
+      against them to 0.1 % at six values of ``α`` (at ``α = 0`` it is the exact 1/12).
+
+    Parameters
+    ----------
+    hht_alpha
+        HHT-α parameter in ``[−1/3, 0]`` (0: Newmark average acceleration).
+
+    Returns
+    -------
+    float
+        ``c`` [-].
+    """
+    a = float(hht_alpha)
+    return 1.0 / 12.0 - a / 4.0 - 3.0 * a * a / 8.0
+
+
+def discretisation_advisories(
+    speed_m_s: float, time_step_s: float, element_length_m: float, hht_alpha: float = 0.0
+) -> tuple[str, ...]:
+    """Advisories for a time step too coarse for the mesh or for 0–20 Hz (5.1, 8, 9.2, 11.3).
+
+    Two rules from the numerical analysis of the scheme, none from a measured result; a run
+    that breaks one still runs (the results may be unconverged, not wrong in kind):
+
+    a. **Travel per step.** The contact force enters the wire as the consistent load of the
+       element that holds the contact point (:mod:`ocl_sim.solve.contact`) and moves on at
+       every step by ``v·Δt``. Crossing the mesh excites the line at the element-passing
+       frequency ``f_e = v/l_e``, a mesh artefact far above 20 Hz at the defaults (153 Hz at
+       275 km/h, 0.5 m). The time step samples it at ``1/Δt``: it stays resolved while
+       ``f_e ≤ 1/(2Δt)``, i.e. ``v·Δt ≤ l_e/2`` (:data:`ADVISORY_TRAVEL_PER_STEP_ELEMENTS`;
+       every element then carries the load at two steps or more); beyond, it aliases to
+       ``|f_e − k/Δt|``, which can fall into 0–20 Hz, and above ``v·Δt = l_e`` the load skips
+       whole elements. ``l_e`` is the longest contact-wire element (the mesh's resolution;
+       the short elements the mesh adds beside droppers and supports resolve the bending
+       boundary layer of a point load, not the waves).
+    b. **Steps per period at 20 Hz.** The highest frequency of interest is
+       :data:`ADVISORY_FREQUENCY_HZ` (9.2, 11.3). The scheme's relative period error there,
+       ``c(α)·(2π f Δt)²`` (:func:`period_error_coefficient`), must not exceed
+       :data:`ADVISORY_PERIOD_ERROR` (1 %): at least ``2π √(c/0.01)`` steps per period, 18.1
+       for Newmark average acceleration (Δt ≤ 2.76 ms), 22.2 for HHT α = −1/3 (2.25 ms).
+
+    The defaults (0.5 m, 1 ms) at 320 km/h travel 0.18 element per step with a period error
+    of 0.13 % at 20 Hz: no advisory.
+
+    Parameters
+    ----------
+    speed_m_s
+        Train speed [m/s].
+    time_step_s
+        Time step [s].
+    element_length_m
+        Longest contact-wire element [m].
+    hht_alpha
+        HHT-α parameter (0: Newmark average acceleration).
+
+    Returns
+    -------
+    tuple of str
+        One line per rule broken (none when both hold); each says what to change.
+    """
+    v, dt, le = float(speed_m_s), float(time_step_s), float(element_length_m)
+    out = []
+    travel = v * dt
+    if travel > ADVISORY_TRAVEL_PER_STEP_ELEMENTS * le:
+        dt_max = ADVISORY_TRAVEL_PER_STEP_ELEMENTS * le / v
+        out.append(
+            f"coarse time step for the mesh: the contact point travels {travel:.3g} m per time "
+            f"step, {travel / le:.2f} of the longest contact-wire element ({le:.3g} m); advised "
+            f"at most {ADVISORY_TRAVEL_PER_STEP_ELEMENTS:g}, so that the element-passing "
+            f"frequency v/l_e ({v / le:.0f} Hz) stays below the step's Nyquist frequency "
+            f"1/(2 dt) ({0.5 / dt:.0f} Hz) and does not alias into 0-20 Hz (clauses 5.1, 9.2). "
+            f"Use solver.time_step_s <= {dt_max:.3g} s and check with ocl run "
+            f"--check-convergence"
+        )
+    f = ADVISORY_FREQUENCY_HZ
+    c = period_error_coefficient(hht_alpha)
+    error = c * (2.0 * np.pi * f * dt) ** 2
+    if error > ADVISORY_PERIOD_ERROR:
+        steps_min = 2.0 * np.pi * np.sqrt(c / ADVISORY_PERIOD_ERROR)
+        scheme = "Newmark average acceleration" if hht_alpha == 0.0 else f"HHT-a={hht_alpha:g}"
+        out.append(
+            f"coarse time step for {f:g} Hz: {1.0 / (f * dt):.1f} steps per period at {f:g} Hz "
+            f"(the top of the 0-{f:g} Hz range, clauses 9.2, 11.3), where the period error of "
+            f"{scheme} is {100 * error:.1f} %; advised at most "
+            f"{100 * ADVISORY_PERIOD_ERROR:g} %, i.e. {steps_min:.1f} steps or more. Use "
+            f"solver.time_step_s <= {1.0 / (f * steps_min):.3g} s and check with ocl run "
+            f"--check-convergence"
+        )
+    return tuple(out)
+
+
+def _longest_contact_element_m(model: Model) -> float:
+    return max(float(np.max(w.element_length_m)) for w in model.wires if w.role == "contact")
+
+
+def plan_run(model: Model, scenario: Scenario, settings: DynamicSettings | None = None) -> RunPlan:
     """Start positions and duration so that the analysis section sees no start-up transient.
 
     Default (``operation.start_chainage_m`` not given): the rearmost pantograph starts at the
@@ -221,6 +356,10 @@ def plan_run(model: Model, scenario: Scenario) -> RunPlan:
     must then run at least :data:`MIN_RUN_IN_SPANS` longest spans before the section; the run
     ends :data:`TAIL_S` after the rearmost pantograph left the section, and by then the leading
     one must still be :data:`END_CLEARANCE_SPANS` spans from the end of the line.
+
+    Advisories (not errors): a run-in shorter than :data:`ADVISORY_RUN_IN_SPANS`, and a time
+    step too coarse for the mesh or for 0–20 Hz (:func:`discretisation_advisories`, with the
+    time step and integrator of ``settings``, default the scenario's).
 
     Raises
     ------
@@ -275,6 +414,10 @@ def plan_run(model: Model, scenario: Scenario) -> RunPlan:
             f"docs/validation.md 2.3). Check with a longer run-in (more spans before the "
             f"section or an earlier operation.start_chainage_m)"
         )
+    s = dynamic_settings(scenario) if settings is None else settings
+    advisories += discretisation_advisories(
+        v, s.time_step_s, _longest_contact_element_m(model), s.hht_alpha
+    )
     return RunPlan(
         speed_m_s=v,
         distances_m=dist,
@@ -384,12 +527,13 @@ def prepare(scenario: Scenario, **setting_overrides: Any) -> Prepared:
     except (RuntimeError, ValueError) as exc:
         raise ModelError(f"static equilibrium: {exc}") from exc
     eq = replace(eq, model=apply_dynamic_options(eq.model, scenario))
-    plan = plan_run(eq.model, scenario)
+    settings = dynamic_settings(scenario, **setting_overrides)
+    plan = plan_run(eq.model, scenario, settings)
     return Prepared(
         scenario=scenario,
         equilibrium=eq,
         plan=plan,
-        settings=dynamic_settings(scenario, **setting_overrides),
+        settings=settings,
         supports=support_points(eq.model),
         probes=_probes(eq.model, scenario),
     )
@@ -548,6 +692,13 @@ def postprocess(
 
 
 # -- assessment -------------------------------------------------------------------------------
+#: How a check's value is compared (report.txt, report.html, ``ocl run``).
+PRECISION_RULE = (
+    "Values are compared with the ranges of Tables A.6-A.8 at the precision the table prints "
+    "them (a range printed \"71 to 86\" holds values that round to 71...86); 'strict' compares "
+    "the unrounded value. The verdict is the comparison at printed precision; the contact loss "
+    "and line-test checks (measured value +- Table 2 tolerance) are not rounded."
+)
 #: Summary key of each quantity of Tables A.6–A.8 (``ocl_sim.standards.tables``).
 _REFERENCE_KEYS = {
     "mean_force_N": "mean_N",
@@ -569,19 +720,85 @@ def _printed_decimals(*values: float) -> int:
     return 4
 
 
+def compare_reference(quantity: str, value: float, lower: float, upper: float) -> dict[str, Any]:
+    """One value against its range of Tables A.6–A.8, at the printed precision and strictly.
+
+    ``shown``: the value at the precision the table prints the range with (86.32 against
+    "71 to 86" shows as 86); ``passed``: ``lower ≤ shown ≤ upper``, the verdict's basis (a range
+    printed to whole newtons states the value to that precision); ``passed_strict``:
+    ``lower ≤ value ≤ upper`` without rounding. The contact loss is not rounded: it must not
+    exceed the printed value (``shown`` = value, both verdicts the same).
+    """
+    finite = bool(np.isfinite(value))
+    if quantity == "contact_loss_pct":
+        passed = bool(finite and value <= upper)
+        return {"shown": value, "passed": passed, "passed_strict": passed}
+    shown = round(value, _printed_decimals(lower, upper)) if finite else value
+    return {
+        "shown": shown,
+        "passed": bool(finite and lower <= shown <= upper),
+        "passed_strict": bool(finite and lower <= value <= upper),
+    }
+
+
+def with_strict(check: dict[str, Any]) -> dict[str, Any]:
+    """A check with ``shown`` and ``passed_strict``, also one of an older ``summary.json``.
+
+    Checks written before these keys existed get them from ``value``/``lower``/``upper``: a
+    reference-model check (clause "…, Table A.6–A.8") is rounded as in :func:`assess`, a
+    contact loss or line-test check is compared without rounding (``passed_strict`` =
+    ``passed``). ``value`` ``None`` (NaN written as ``null``) fails strictly.
+    """
+    if "shown" in check and "passed_strict" in check:
+        return check
+    value, lo, hi = check.get("value"), check.get("lower"), check.get("upper")
+    rounded = check.get("quantity") != "contact_loss_pct" and "Table A." in str(
+        check.get("clause", "")
+    )
+    if value is None or lo is None or hi is None or not rounded:
+        extra = {"shown": value, "passed_strict": bool(check.get("passed"))}
+    else:
+        cmp = compare_reference(str(check["quantity"]), float(value), float(lo), float(hi))
+        extra = {"shown": cmp["shown"], "passed_strict": cmp["passed_strict"]}
+    return {**check, **{k: check.get(k, v) for k, v in extra.items()}}
+
+
+def shown_decimals(check: dict[str, Any]) -> int:
+    """Decimals to print ``shown`` with: the range's (Tables A.6–A.8), else 2."""
+    if check.get("quantity") != "contact_loss_pct" and "Table A." in str(check.get("clause", "")):
+        lo, hi = check.get("lower"), check.get("upper")
+        if lo is not None and hi is not None:
+            return _printed_decimals(float(lo), float(hi))
+    return 2
+
+
+def check_counts(checks: list[dict[str, Any]]) -> dict[str, int]:
+    """``checks_total``, ``checks_passed`` (at printed precision) and ``checks_passed_strict``."""
+    full = [with_strict(c) for c in checks]
+    return {
+        "checks_total": len(full),
+        "checks_passed": sum(1 for c in full if c["passed"]),
+        "checks_passed_strict": sum(1 for c in full if c["passed_strict"]),
+    }
+
+
 def assess(results: list[dict[str, Any]], scenario: Scenario) -> list[dict[str, Any]]:
     """Checks of the results against the scenario's dynamic validation target.
 
     Reference models (Table 3 → Tables A.6–A.8, clause 11.4): each quantity of each pantograph
     must lie within the range; the value is compared at the precision the table prints (a
     range printed "169" holds 168.5 ≤ F_m < 169.5), except the contact loss, which must not
-    exceed the printed value. Line tests (Tables B.40, B.47 with the tolerances of Table 2,
+    exceed the printed value; the strict comparison without rounding is kept beside it
+    (:func:`compare_reference`). Line tests (Tables B.40, B.47 with the tolerances of Table 2,
     clause 10.2): see :func:`_assess_line_test`. No target: ``[]``.
 
     Returns
     -------
     list of dict
-        ``{"quantity", "pantograph", "value", "lower", "upper", "passed", "clause"}``.
+        ``{"quantity", "pantograph", "value", "shown", "lower", "upper", "passed",
+        "passed_strict", "clause"}``: ``shown`` is the value compared (at the printed
+        precision), ``passed`` the verdict's basis, ``passed_strict`` the comparison of
+        ``value`` itself.
     """
     target = scenario.validation.dynamic
     if target.kind == "line_test":
@@ -602,19 +819,17 @@ def assess(results: list[dict[str, Any]], scenario: Scenario) -> list[dict[str, 
             if key is None:
                 continue
             value = float(res[key])
-            if quantity == "contact_loss_pct":
-                passed = bool(np.isfinite(value) and value <= hi)
-            else:
-                shown = round(value, _printed_decimals(lo, hi))
-                passed = bool(np.isfinite(value) and lo <= shown <= hi)
+            cmp = compare_reference(quantity, value, lo, hi)
             checks.append(
                 {
                     "quantity": quantity,
                     "pantograph": res["index"],
                     "value": value,
+                    "shown": cmp["shown"],
                     "lower": lo,
                     "upper": hi,
-                    "passed": passed,
+                    "passed": cmp["passed"],
+                    "passed_strict": cmp["passed_strict"],
                     "clause": f"{header.clause}, Table {header.table}",
                 }
             )
@@ -667,14 +882,17 @@ def _assess_line_test(results: list[dict[str, Any]], table: str) -> list[dict[st
                 rows.append((quantity, quantity, measured + lo, measured + hi))
         for quantity, key, lo, hi in rows:
             value = float(res[key]) if key in res else _labelled_uplift_mm(res, key)
+            passed = bool(np.isfinite(value) and lo <= value <= hi)
             checks.append(
                 {
                     "quantity": quantity,
                     "pantograph": p,
                     "value": value,
+                    "shown": value,  # not rounded: the limits are measured ± tolerance
                     "lower": lo,
                     "upper": hi,
-                    "passed": bool(np.isfinite(value) and lo <= value <= hi),
+                    "passed": passed,
+                    "passed_strict": passed,
                     "clause": clause,
                 }
             )
@@ -691,10 +909,16 @@ def _labelled_uplift_mm(res: dict[str, Any], quantity: str) -> float:
     return max(vals) if vals else float("nan")
 
 
-def verdict(checks: list[dict[str, Any]]) -> str:
-    """``"none"`` without checks, else ``"pass"`` or ``"fail"``."""
+def verdict(checks: list[dict[str, Any]], strict: bool = False) -> str:
+    """``"none"`` without checks, else ``"pass"`` or ``"fail"``.
+
+    ``strict``: by ``passed_strict`` (no rounding to the printed precision) instead of
+    ``passed``, the basis of the run's verdict.
+    """
     if not checks:
         return "none"
+    if strict:
+        return "pass" if all(with_strict(c)["passed_strict"] for c in checks) else "fail"
     return "pass" if all(c["passed"] for c in checks) else "fail"
 
 
@@ -875,7 +1099,9 @@ def build_summary(
         "equilibrium": equilibrium_summary(prep.equilibrium),
         "pantographs": results,
         "checks": checks,
+        **check_counts(checks),
         "verdict": verdict(checks),
+        "verdict_strict": verdict(checks, strict=True),
     }
 
 
@@ -908,12 +1134,29 @@ def report_text(summary: dict[str, Any]) -> str:
     for k, label in keys:
         lines.append(f"{label:<24}" + "".join(f"{p[k]:>16.2f}" for p in summary["pantographs"]))
     if summary["checks"]:
-        lines += ["", f"{'check':<24}{'pant':>5}{'value':>10}{'range':>20}  result"]
-        for c in summary["checks"]:
+        lines += [
+            "",
+            f"{'check':<24}{'pant':>5}{'value':>10}{'compared':>10}{'range':>20}  "
+            f"{'printed':<9}strict",
+        ]
+        for c in map(with_strict, summary["checks"]):
             rng = f"{c['lower']:g} to {c['upper']:g}"
+            value = "nan" if c["value"] is None else f"{c['value']:.2f}"
+            shown = "nan" if c["shown"] is None else f"{c['shown']:.{shown_decimals(c)}f}"
+            rounded_only = c["passed"] and not c["passed_strict"]
+            mark = "  <- passes only at printed precision" if rounded_only else ""
             lines.append(
-                f"{c['quantity']:<24}{c['pantograph']:>5}{c['value']:>10.2f}{rng:>20}  "
-                f"{'pass' if c['passed'] else 'FAIL'}"
+                f"{c['quantity']:<24}{c['pantograph']:>5}{value:>10}{shown:>10}{rng:>20}  "
+                f"{'pass' if c['passed'] else 'FAIL':<9}{'pass' if c['passed_strict'] else 'FAIL'}"
+                + mark
             )
+        lines += ["", PRECISION_RULE]
     lines += ["", f"verdict: {summary['verdict']}"]
+    counts = check_counts(summary["checks"])
+    if counts["checks_passed_strict"] != counts["checks_passed"]:
+        lines[-1] += (
+            f" ({counts['checks_passed']}/{counts['checks_total']} checks at printed precision); "
+            f"strict: {verdict(summary['checks'], strict=True)} "
+            f"({counts['checks_passed_strict']}/{counts['checks_total']})"
+        )
     return "\n".join(lines) + "\n"

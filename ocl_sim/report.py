@@ -471,7 +471,10 @@ def report_context(
     date: str | None = None,
 ) -> dict[str, Any]:
     """Everything ``templates/report.html`` shows (plain data and inline SVG strings)."""
-    checks = summary["checks"]
+    from ocl_sim.pipeline import check_counts, shown_decimals, verdict, with_strict
+
+    # with_strict: a summary.json written before "shown"/"passed_strict" existed still renders
+    checks = [with_strict(c) for c in summary["checks"]]
     passed = sum(1 for c in checks if c["passed"])
     check_rows = []
     for c in checks:
@@ -480,6 +483,8 @@ def report_context(
                 **c,
                 "label": QUANTITY_LABELS.get(c["quantity"], c["quantity"]),
                 "limits": _limits(c),
+                "shown_format": f"%.{shown_decimals(c)}f",
+                "rounded_only": bool(c["passed"] and not c["passed_strict"]),
             }
         )
     static_rows = []
@@ -503,6 +508,9 @@ def report_context(
         "statistics_rows": STATISTICS_ROWS,
         "checks": check_rows,
         "checks_passed": passed,
+        "checks_passed_strict": check_counts(checks)["checks_passed_strict"],
+        "verdict_strict": summary.get("verdict_strict", verdict(checks, strict=True)),
+        "rounded_only": [c for c in check_rows if c["rounded_only"]],
         "check_clauses": tables,
         "target": target,
         "static": static,

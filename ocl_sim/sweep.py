@@ -941,11 +941,20 @@ def batch_command(
         if o.status == "error":
             echo(f"{o.id}: ERROR (exit {o.exit_code}) {o.error}")
         else:
+            from ocl_sim.pipeline import check_counts
+
             s = _read_summary(folder) or {"checks": []}
             failed = [c for c in s["checks"] if not c["passed"]]
+            n = check_counts(s["checks"])
+            strict = n["checks_passed_strict"]
+            both = (
+                f" at printed precision, {strict}/{n['checks_total']} strictly"
+                if strict != n["checks_passed"]
+                else ""
+            )
             echo(
-                f"{o.id}: {o.verdict} ({len(s['checks']) - len(failed)}/{len(s['checks'])} "
-                f"checks passed)  -> {folder}"
+                f"{o.id}: {o.verdict} ({n['checks_passed']}/{n['checks_total']} "
+                f"checks passed{both})  -> {folder}"
             )
             for c in failed:
                 echo(

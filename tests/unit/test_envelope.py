@@ -84,42 +84,112 @@ def test_facts_of_the_shipped_scenarios():
     assert b1["contact_wave_speed_m_s"] == pytest.approx(math.sqrt(20000 / 1.334))
     id5 = scenario_facts(load_scenario(scenarios_dir() / "annexA_id5.yaml").scenario)
     assert id5["contact_wires"] == 2 and id5["n_pantographs"] == 2
+
+
+def test_without_results_nothing_is_validated(tmp_path, monkeypatch):
+    """Issue 12, 3d: the shipped line tests do not validate by their scenarios."""
+    monkeypatch.chdir(tmp_path)  # no ./certificate here
     domains, notes = validated_domains(None)
-    assert [d["validated_by"] for d in domains] == ["annexB1", "annexB2"] and notes
+    assert domains == []
+    assert "nothing is validated without the results of passed line tests" in notes[0]
+
+
+def _certificate(**extra):
+    return {
+        "tool": {"name": "ocl-sim", "version": "0"},
+        "date": "2024-01-01 00:00:00 UTC",
+        "cases": [
+            {"id": "B1", "kind": "line_test", "verdict": "pass", "passed": True, "facts": _facts()},
+            {
+                "id": "B2",
+                "kind": "line_test",
+                "verdict": "fail",
+                "passed": False,
+                "checks_total": 14,
+                "checks_passed": 10,
+                "facts": _facts(stitch_wires=1, n_pantographs=2),
+            },
+            {"id": "A1", "kind": "reference_model", "passed": True, "facts": _facts()},
+        ],
+        **extra,
+    }
 
 
 def test_validated_folder_of_runs_and_certificate(tmp_path):
     # a certificate: only passed line tests are validated cases
-    cert = {
-        "cases": [
-            {"id": "B1", "kind": "line_test", "passed": True, "facts": _facts()},
-            {"id": "B2", "kind": "line_test", "passed": False, "facts": _facts()},
-            {"id": "A1", "kind": "reference_model", "passed": True, "facts": _facts()},
-        ]
-    }
-    (tmp_path / "certificate.json").write_text(json.dumps(cert))
+    (tmp_path / "certificate.json").write_text(json.dumps(_certificate()))
     domains, notes = validated_domains(tmp_path)
     assert [d["validated_by"] for d in domains] == ["B1"]
-    assert any("B2" in n for n in notes)
+    assert "B2: not validated: 4 of 14 checks fail" in notes
+    assert any("made by version 0" in n for n in notes)
     # run folders: verdict and target read from summary.json / scenario.resolved.yaml
     runs = tmp_path / "runs"
     (runs / "annexB1").mkdir(parents=True)
-    (runs / "annexB1" / "summary.json").write_text(json.dumps({"verdict": "fail"}))
+    checks = [{"passed": True}] * 5 + [{"passed": False}]
+    (runs / "annexB1" / "summary.json").write_text(
+        json.dumps({"verdict": "fail", "checks": checks})
+    )
     b1 = load_scenario(scenarios_dir() / "annexB1.yaml").scenario
     (runs / "annexB1" / "scenario.resolved.yaml").write_text(resolved_yaml(b1))
     domains, notes = validated_domains(runs)
-    assert domains == [] and "verdict" in notes[0]
+    assert domains == [] and "annexB1: not validated: 1 of 6 checks fail" in notes
     (runs / "annexB1" / "summary.json").write_text(json.dumps({"verdict": "pass"}))
-    domains, _ = validated_domains(runs)
-    assert [d["validated_by"] for d in domains] == ["annexB1"]
-    assert domains[0]["max_speed_kmh"] == pytest.approx(300 + 0.18 * math.sqrt(20000 / 1.334))
+    for folder in (runs, runs / "annexB1"):  # a folder of run folders, or one run folder
+        domains, _ = validated_domains(folder)
+        assert [d["validated_by"] for d in domains] == ["annexB1"]
+        assert domains[0]["max_speed_kmh"] == pytest.approx(300 + 0.18 * math.sqrt(20000 / 1.334))
+    # a summary.json of another scenario than the folder's resolved one
+    (runs / "annexB1" / "summary.json").write_text(
+        json.dumps({"verdict": "pass", "input_sha256": "0" * 64})
+    )
+    domains, notes = validated_domains(runs)
+    assert domains == [] and any("not the one summary.json" in n for n in notes)
 
 
-def test_cli_envelope():
+def test_validated_folder_must_exist(tmp_path):
+    from ocl_sim.errors import ScenarioError
+
+    with pytest.raises(ScenarioError, match="not a folder"):
+        validated_domains(tmp_path / "missing")
+    domains, notes = validated_domains(tmp_path)  # empty folder
+    assert domains == [] and "no certificate.json and no run folder" in notes[0]
+
+
+def test_cli_envelope_without_results(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    r = CliRunner().invoke(app, ["envelope", str(scenarios_dir() / "annexA_id3.yaml")])
+    assert r.exit_code == 1, r.output
+    assert "nothing is validated" in r.output
+    assert "ocl certify -o DIR" in r.output and "--validated DIR" in r.output
+    assert "OUTSIDE" in r.output
+
+
+def test_cli_envelope_a_failed_line_test_does_not_validate(tmp_path, monkeypatch):
+    b1 = scenario_facts(load_scenario(scenarios_dir() / "annexB1.yaml").scenario)
+    b2 = scenario_facts(load_scenario(scenarios_dir() / "annexB2.yaml").scenario)
+    cert = _certificate()
+    cert["cases"][0]["facts"], cert["cases"][1]["facts"] = b1, b2
+    cert["cases"][0]["id"], cert["cases"][1]["id"] = "annexB1", "annexB2"
+    folder = tmp_path / "cert"
+    folder.mkdir()
+    (folder / "certificate.json").write_text(json.dumps(cert))
     runner = CliRunner()
-    r = runner.invoke(app, ["envelope", str(scenarios_dir() / "annexA_id3.yaml")])
+    id3 = str(scenarios_dir() / "annexA_id3.yaml")  # within annexB2's limits, not annexB1's
+    r = runner.invoke(app, ["envelope", id3, "--validated", str(folder)])
+    assert r.exit_code == 1, r.output
+    assert "annexB2: not validated: 4 of 14 checks fail" in r.output
+    assert "OUTSIDE" in r.output
+    cert["cases"][1].update(verdict="pass", passed=True, checks_passed=14)
+    (folder / "certificate.json").write_text(json.dumps(cert))
+    r = runner.invoke(app, ["envelope", id3, "--validated", str(folder)])
     assert r.exit_code == 0, r.output
-    assert "WITHIN" in r.output and "annexB2" in r.output
+    assert "WITHIN" in r.output and "of annexB2" in r.output
+    # the default: ./certificate, ocl certify's default output folder
+    monkeypatch.chdir(tmp_path)
+    folder.rename(tmp_path / "certificate")
+    r = runner.invoke(app, ["envelope", id3])
+    assert r.exit_code == 0, r.output
+    assert "certificate.json" in r.output and "WITHIN" in r.output
     r = runner.invoke(app, ["envelope", str(scenarios_dir() / "annexA_id5.yaml")])
     assert r.exit_code == 1
     assert "2 contact wires, validated with 1 (10.3.3)" in r.output

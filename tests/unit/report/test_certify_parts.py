@@ -138,6 +138,25 @@ def test_certificate_html_sections_and_verdict():
     assert "OVERALL VERDICT: PASS" in ok
 
 
+def test_certificate_shows_the_strict_count_beside_the_rounded_one():
+    """Issue 12, 3c: a case whose checks pass only at printed precision is marked."""
+    case = _case("annexA_id4", "reference_model", True)
+    case.update(
+        checks_passed_strict=2,
+        passed_only_at_printed_precision=[
+            "mean_force_N pantograph 2: 168.90 shows as 169, in [169, 169] only at the printed "
+            "precision"
+        ],
+    )
+    old = _case("annexB1", "line_test", True)  # an entry without the new keys still renders
+    html = certify.render_certificate_html(_cert([case, old]))
+    assert "checks passed at printed precision</th><th>strict</th>" in html
+    assert "<td>3/3</td>" in html and "2/3 †" in html
+    assert "passes only at the printed precision:</b> mean_force_N pantograph 2: 168.90" in html
+    assert 'class="rounded"' in html
+    assert "6 of 6 passed at the precision the tables print, 5 of 6 strictly" in html
+
+
 def test_certificate_keys():
     cert = _cert([_case("annexB1", "line_test", True)])
     assert set(certify.CERTIFICATE_KEYS) <= set(cert)

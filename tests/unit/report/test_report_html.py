@@ -89,7 +89,54 @@ def test_checks_cite_the_table_and_state_every_result(html, summary):
     assert "Table A.2" in html  # static check
     block = html.split('id="checks"', 1)[1].split("</section>", 1)[0]
     assert block.count("<tr") == len(summary["checks"]) + 1
-    assert block.count(">PASS<") + block.count(">FAIL<") == len(summary["checks"])
+    # two verdict columns: at printed precision (the verdict's basis) and strict
+    assert block.count(">PASS<") + block.count(">FAIL<") == 2 * len(summary["checks"])
+    assert "<th>at printed precision</th><th>strict</th>" in block
+    assert "<th>compared</th>" in block
+    assert "precision the table prints" in block and "unrounded value" in block
+
+
+def _checks_block(short_run, summary):
+    from ocl_sim.model.compile import compile_model
+    from ocl_sim.report import environment, report_context
+    from ocl_sim.scenario_io import load_scenario
+
+    scenario = load_scenario(short_run.folder / "scenario.resolved.yaml").scenario
+    ctx = report_context(summary, short_run.series, scenario, compile_model(scenario))
+    html = environment().get_template("report.html").render(**ctx)
+    return html, html.split('id="checks"', 1)[1].split("</section>", 1)[0]
+
+
+def _min_force_passing_only_when_rounded(summary):
+    checks = [dict(c) for c in summary["checks"]]
+    c = next(c for c in checks if c["quantity"] == "min_force_N")
+    c.update(value=86.32, shown=86.0, lower=71.0, upper=86.0, passed=True, passed_strict=False)
+    return checks
+
+
+def test_a_check_passing_only_at_printed_precision_is_marked(short_run, summary):
+    checks = _min_force_passing_only_when_rounded(summary)
+    html, block = _checks_block(short_run, {**summary, "checks": checks})
+    assert 'class="rounded"' in block and "†" in block
+    assert "passes only at the printed precision" in block
+    assert "86.32 shown as 86" in block
+    row = next(r for r in block.split("<tr") if "86.32" in r)
+    assert '<td class="pass">PASS</td>' in row and '<td class="rounded">FAIL</td>' in row
+    n = len(checks)
+    strict = sum(1 for c in checks if c["passed_strict"])
+    assert f"{strict} of {n} strictly" in block
+
+
+def test_an_older_summary_without_the_strict_keys_renders(short_run, summary):
+    """ocl report on a summary.json written before "shown"/"passed_strict" existed."""
+    checks = _min_force_passing_only_when_rounded(summary)
+    for c in checks:
+        del c["shown"], c["passed_strict"]
+    old = {k: v for k, v in summary.items() if not k.startswith(("checks_", "verdict_strict"))}
+    html, block = _checks_block(short_run, {**old, "checks": checks})
+    assert block.count(">PASS<") + block.count(">FAIL<") == 2 * len(checks)
+    row = next(r for r in block.split("<tr") if "86.32" in r)
+    assert "<td>86</td>" in row and '<td class="rounded">FAIL</td>' in row
 
 
 def test_verdict_matches_summary_and_cannot_be_missed(html, summary):

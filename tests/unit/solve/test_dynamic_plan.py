@@ -89,6 +89,110 @@ def test_assess_reference_ranges_at_printed_precision(id1):
     assert not all(c["passed"] for c in pl.assess(res, sc))
 
 
+def _id1_mid_results():
+    from ocl_sim.standards.tables import reference_ranges
+
+    ranges = reference_ranges(1)
+    res = []
+    for p in (1, 2):
+        r = {key: float(np.mean(ranges[p][q])) for q, key in pl._REFERENCE_KEYS.items()}
+        r["index"] = p
+        res.append(r)
+    return res
+
+
+def test_assess_keeps_the_strict_comparison_beside_the_rounded_one(id1):
+    """Issue 12, 3c: 86.32 N against "71 to 86" passes at printed precision, not strictly."""
+    sc, _ = id1
+    res = _id1_mid_results()
+    res[0]["min_N"] = 86.32
+    res[0]["std_N"] = 33.0  # clearly inside 31.9 to 34.8
+    checks = {(c["quantity"], c["pantograph"]): c for c in pl.assess(res, sc)}
+    fmin = checks[("min_force_N", 1)]
+    assert fmin["value"] == 86.32 and fmin["shown"] == 86.0
+    assert fmin["passed"] is True and fmin["passed_strict"] is False
+    sigma = checks[("sigma_N", 1)]
+    assert sigma["passed"] is True and sigma["passed_strict"] is True and sigma["shown"] == 33.0
+    for c in checks.values():
+        assert {"shown", "passed_strict"} <= set(c)
+    assert pl.verdict(list(checks.values())) == "pass"
+    assert pl.verdict(list(checks.values()), strict=True) == "fail"
+    counts = pl.check_counts(list(checks.values()))
+    assert counts == {"checks_total": 18, "checks_passed": 18, "checks_passed_strict": 17}
+    res[0]["min_N"] = 86.6  # shows as 87: fails both ways
+    c = next(c for c in pl.assess(res, sc) if c["quantity"] == "min_force_N")
+    assert c["shown"] == 87.0 and not c["passed"] and not c["passed_strict"]
+    # id4: F_m 168.9 N passes "169 to 169" only when rounded
+    assert pl.compare_reference("mean_force_N", 168.9, 169.0, 169.0) == {
+        "shown": 169.0,
+        "passed": True,
+        "passed_strict": False,
+    }
+
+
+def test_assess_contact_loss_is_not_rounded(id1):
+    sc, _ = id1
+    res = _id1_mid_results()
+    res[1]["contact_loss_pct"] = 0.004  # would show as 0 at the printed precision: still fails
+    c = next(
+        c
+        for c in pl.assess(res, sc)
+        if c["quantity"] == "contact_loss_pct" and c["pantograph"] == 2
+    )
+    assert c["shown"] == 0.004
+    assert c["passed"] is False and c["passed_strict"] is False
+    res[1]["contact_loss_pct"] = 0.0
+    c = next(c for c in pl.assess(res, sc) if c["quantity"] == "contact_loss_pct")
+    assert c["passed"] is True and c["passed_strict"] is True
+
+
+def test_checks_of_an_older_summary_get_the_strict_comparison():
+    """summary.json written before "shown"/"passed_strict": both derived from the values."""
+    old = {
+        "quantity": "min_force_N",
+        "pantograph": 1,
+        "value": 86.32,
+        "lower": 71.0,
+        "upper": 86.0,
+        "passed": True,
+        "clause": "A.4, Table A.6",
+    }
+    c = pl.with_strict(old)
+    assert c["shown"] == 86.0 and c["passed"] and not c["passed_strict"]
+    assert "shown" not in old  # not changed in place
+    line = {**old, "value": 50.0, "clause": "10.2, Table 2 (measured: Table B.40)"}
+    assert pl.with_strict(line)["passed_strict"] is True and pl.with_strict(line)["shown"] == 50.0
+    nan = {**old, "value": None, "passed": False}
+    assert pl.with_strict(nan)["passed_strict"] is False
+    assert pl.check_counts([old, line]) == {
+        "checks_total": 2,
+        "checks_passed": 2,
+        "checks_passed_strict": 1,
+    }
+    assert pl.verdict([], strict=True) == "none"
+
+
+def test_report_text_shows_both_comparisons(id1):
+    sc, _ = id1
+    res = _id1_mid_results()
+    res[0]["min_N"] = 86.32
+    checks = pl.assess(res, sc)
+    summary = {
+        "scenario": "x",
+        "speed_kmh": 275.0,
+        "analysis_section_m": [0.0, 1.0],
+        "filter": {"note": "f"},
+        "pantographs": [],
+        "checks": checks,
+        "verdict": pl.verdict(checks),
+    }
+    text = pl.report_text(summary)
+    row = next(line for line in text.splitlines() if line.startswith("min_force_N"))
+    assert "86.32" in row and "86 " in row and "pass     FAIL" in row
+    assert "passes only at printed precision" in row
+    assert "verdict: pass (18/18 checks at printed precision); strict: fail (17/18)" in text
+
+
 def test_assess_line_test_uses_table_2_tolerances():
     sc = load_scenario(SCENARIOS / "annexB1.yaml").scenario
     res = [
@@ -115,6 +219,8 @@ def test_assess_line_test_uses_table_2_tolerances():
     assert not checks["sigma_5_20Hz_N"]["passed"]  # −21 % of the measured 36.5 N
     assert checks["max_uplift_mm"]["lower"] == 78.0 and checks["max_uplift_mm"]["upper"] == 108.0
     assert checks["mean_force_N"]["lower"] == 179.5
+    assert all(c["passed_strict"] == c["passed"] for c in checks.values())  # no rounding
+    assert all(c["shown"] == c["value"] for c in checks.values())
     assert "Table 2" in checks["sigma_N"]["clause"]
 
 
@@ -162,3 +268,32 @@ def test_probe_off_the_line_is_refused(id1):
     )
     with pytest.raises(ModelError, match="far"):
         pl.prepare(sc)
+
+
+def test_ocl_run_prints_both_counts_when_they_differ(id1, monkeypatch, tmp_path):
+    """The text output of ``ocl run`` (the simulation replaced by its result)."""
+    from types import SimpleNamespace
+
+    from typer.testing import CliRunner
+
+    from ocl_sim.cli import app
+
+    sc, _ = id1
+    res = _id1_mid_results()
+    res[0]["min_N"] = 86.32
+    checks = pl.assess(res, sc)
+    summary = {
+        "scenario": sc.name,
+        "checks": checks,
+        "verdict": pl.verdict(checks),
+        "run": {"advisories": []},
+    }
+    fake = SimpleNamespace(summary=summary, folder=tmp_path / sc.name)
+    monkeypatch.setattr(pl, "run_scenario", lambda *a, **k: fake)
+    r = CliRunner().invoke(app, ["run", "-q", str(SCENARIOS / "annexA_id1.yaml")])
+    assert r.exit_code == 0, r.output
+    assert (
+        "annexA_id1: pass (18/18 checks passed at printed precision, 17/18 strictly; "
+        "strict verdict: fail)" in r.output
+    )
+    assert "ROUNDED min_force_N pantograph 1: 86.32 shows as 86, within [71, 86]" in r.output
