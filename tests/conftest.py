@@ -1,5 +1,6 @@
 """Shared fixtures: the checkout's folders and a helper to copy scenarios into tmp_path."""
 
+import os
 import shutil
 from pathlib import Path
 
@@ -49,3 +50,19 @@ validation:
 def short_scenario_factory():
     """``short_scenario_text`` as a fixture (name, static) -> YAML text."""
     return short_scenario_text
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    """Under CI (``CI`` set, as `.ci/run` does) a skipped test is a failure.
+
+    Tests skip where something is absent on a developer's machine (headless Chromium, the source
+    texts of ``shared/seeds``); CI has them all, so a skip there would let it pass without the
+    test having run.
+    """
+    outcome = yield
+    rep = outcome.get_result()
+    if os.environ.get("CI") and rep.skipped and not hasattr(rep, "wasxfail"):
+        rep.outcome = "failed"
+        reason = rep.longrepr[-1] if isinstance(rep.longrepr, tuple) else rep.longrepr
+        rep.longrepr = f"skipped under CI, which must not pass by skipping: {reason}"

@@ -1,7 +1,10 @@
-"""`ocl certify`: certificate files of a short case, in a real browser; the suite (slow)."""
+"""`ocl certify`: certificate files of a short case, in a real browser.
+
+The default suite itself is run and compared with the pinned results in
+``test_validation_reference.py``.
+"""
 
 import json
-import os
 import shutil
 import subprocess
 from pathlib import Path
@@ -69,7 +72,8 @@ def _chromium() -> str | None:
 CHROMIUM = _chromium()
 needs_chromium = pytest.mark.skipif(
     CHROMIUM is None,
-    reason="chromium is not installed (apt-get install -y chromium): browser tests skipped",
+    reason="chromium is not installed (apt-get install -y chromium): browser tests skipped "
+    "(under CI this is a failure, tests/conftest.py)",
 )
 
 
@@ -123,42 +127,6 @@ def test_renders_in_headless_chromium(certified, tmp_path, which):
     _no_page_errors(proc)
     data = shot.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 20_000
-
-
-# -- the validation suite ----------------------------------------------------------------------
-# The whole suite is about 40 CPU-minutes on this 2-core machine (annexB1 alone ~16): too long for
-# every CI run within its 90-minute limit next to the other slow tests. Run it on purpose with
-# OCL_SIM_FULL_SUITE=1 (or simply `ocl certify -o DIR`, which is the same run).
-@pytest.mark.slow
-@pytest.mark.skipif(
-    os.environ.get("OCL_SIM_FULL_SUITE") != "1",
-    reason="the full validation suite takes ~40 CPU-minutes; set OCL_SIM_FULL_SUITE=1 to run it",
-)
-def test_default_suite(tmp_path):
-    out = tmp_path / "suite"
-    result = runner.invoke(app, ["certify", "-o", str(out)])
-    assert result.exit_code in (0, 1), result.output
-    cert = json.loads((out / "certificate.json").read_text(encoding="utf-8"))
-    ids = [c["id"] for c in cert["cases"]]
-    for name in (
-        "annexA_id1",
-        "annexA_id2",
-        "annexA_id3",
-        "annexA_id4",
-        "annexA_id5",
-        "annexB1",
-        "annexB2",
-        "static-annexA_id1",
-        "static-annexA_id3",
-        "static-annexA_id5",
-    ):
-        assert name in ids
-    assert (cert["verdict"] == "pass") == (result.exit_code == 0)
-    assert {p["kind"] for p in cert["process"]} >= {"reference_model", "line_test", "static"}
-    for c in cert["cases"]:
-        assert c["verdict"] != "error", c
-        assert (out / c["report"]).is_file()
-    assert (out / "certificate.html").is_file()
 
 
 def test_a_case_that_cannot_run_is_an_error_not_a_pass(tmp_path, short_scenario_factory):
