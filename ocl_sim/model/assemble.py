@@ -6,6 +6,7 @@ vectorised element matrices; no dense global matrix is ever formed).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -13,7 +14,11 @@ import numpy as np
 import scipy.sparse as sp
 
 from ocl_sim.model import elements
-from ocl_sim.model.components import CatenaryProperties, WireProperties
+from ocl_sim.model.components import (
+    CatenaryProperties,
+    WireProperties,
+    registration_stiffness_N_m,
+)
 from ocl_sim.model.geometry import TensionLengthLayout, registration_angles_rad
 from ocl_sim.model.mesh import node_chainages, node_index
 from ocl_sim.model.model import (
@@ -250,7 +255,10 @@ def build_model(
     steady_arm_registration
         If True (default), each steady arm gets the vertical geometric stiffness of the
         registration force it carries (``T·zigzag angle``, from the supports' staggers; none
-        where staggers are not given). See docs/static.md.
+        where staggers are not given), ``H/(L·cos³α) + k_y·tan²α``
+        (:func:`~ocl_sim.model.components.registration_stiffness_N_m`), at the inclination
+        the data give, else at 0 until the static equilibrium sets it
+        (:meth:`Model.with_steady_arm_inclination`). See docs/validation.md.
 
     Returns
     -------
@@ -313,7 +321,17 @@ def build_model(
                 continue
             arm = s.steady_arm or sa_props
             h_reg = catenary.contact.tension_N * angles[isup]
-            k_reg = arm.registration_stiffness_N_m(h_reg) if steady_arm_registration else 0.0
+            k_lat = catenary.contact.tension_N * (
+                1.0 / (s.x_m - tl.supports[isup - 1].x_m)
+                + 1.0 / (tl.supports[isup + 1].x_m - s.x_m)
+            )
+            given = math.nan if arm.inclination_deg is None else math.radians(arm.inclination_deg)
+            alpha0 = 0.0 if math.isnan(given) else given
+            k_reg = (
+                float(registration_stiffness_N_m(h_reg, arm.length_m, alpha0, k_lat))
+                if steady_arm_registration
+                else 0.0
+            )
             for iw in cw_idx:
                 w = wires[iw]
                 node = int(node_index(w.x_m, s.x_m)[0])
@@ -326,6 +344,11 @@ def build_model(
                     effective_mass_kg=arm.effective_mass_kg,
                     static_mass_kg=arm.static_mass_kg,
                     registration_force_N=h_reg,
+                    length_m=arm.length_m,
+                    lateral_stiffness_N_m=k_lat,
+                    inclination_given_rad=given,
+                    inclination_rad=alpha0,
+                    registration=steady_arm_registration,
                     stiffness_N_m=k_reg,
                 )
                 k_arm[w.dof_w[node]] += k_reg
@@ -488,7 +511,7 @@ _INT_FIELDS = {
     "messenger_wire",
     "messenger_node",
 }
-_BOOL_FIELDS = {"is_anchor", "is_spring"}
+_BOOL_FIELDS = {"is_anchor", "is_spring", "registration"}
 
 
 class _Collect:

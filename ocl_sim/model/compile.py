@@ -85,7 +85,7 @@ def _steady_arm(spec: SteadyArmSpec) -> SteadyArmProperties:
         length_m=spec.length_m,
         mass_per_length_kg_m=spec.mass_per_length_kg_m,
         clamp_mass_kg=spec.clamp_mass_kg,
-        inclination_deg=spec.inclination_deg or 0.0,
+        inclination_deg=spec.inclination_deg,
     )
 
 

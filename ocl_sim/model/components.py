@@ -10,14 +10,89 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 __all__ = [
     "CatenaryProperties",
     "DropperProperties",
     "MessengerSupportProperties",
     "SteadyArmProperties",
     "WireProperties",
+    "registration_stiffness_N_m",
+    "rest_inclination_rad",
     "round_wire_EI_Nm2",
 ]
+
+
+def registration_stiffness_N_m(
+    registration_force_N: float | np.ndarray,
+    length_m: float | np.ndarray,
+    inclination_rad: float | np.ndarray,
+    lateral_stiffness_N_m: float | np.ndarray,
+) -> float | np.ndarray:
+    """Vertical stiffness of a steady arm from the registration force it carries.
+
+    The arm is a rigid bar hinged at a fixed point (A.2.2, A.2.3: "the connection of the
+    steady arm with the registration arm … is a fixed point") with no elastic stiffness (7.2),
+    inclined by ``α`` to the horizontal, its tip holding the contact wire. The wire pulls the
+    tip sideways with the registration force ``H`` (tension × zigzag angle), and the arm, a
+    two-force member, carries the vertical force ``V = H·tan α`` (moment equilibrium about the
+    hinge; the arm's own weight adds a constant). Lifting the tip by ``w`` turns the arm by
+    ``dα = w/(L·cos α)`` and moves the tip sideways by ``tan α·w``, against which the contact
+    wire's lateral stiffness ``k_y`` changes ``H``:
+
+    ``dV/dw = H/(L·cos³α) + k_y·tan²α``.
+
+    For a horizontal arm this is the pendulum's ``H/L``.
+
+    Parameters
+    ----------
+    registration_force_N
+        Horizontal force of the contact wire on the arm ``H`` [N] (its sign is ignored: a
+        steady arm works in tension).
+    length_m
+        Arm length ``L`` [m].
+    inclination_rad
+        Inclination ``α`` of the arm at rest [rad].
+    lateral_stiffness_N_m
+        Lateral stiffness of the contact wire at the arm's tip ``k_y`` [N/m] (for a string
+        between laterally held neighbours, ``T·(1/L₁ + 1/L₂)``).
+
+    Returns
+    -------
+    float or ndarray
+        ``dV/dw`` [N/m].
+    """
+    c = np.cos(inclination_rad)
+    t = np.tan(inclination_rad)
+    return np.abs(registration_force_N) / (length_m * c**3) + lateral_stiffness_N_m * t**2
+
+
+def rest_inclination_rad(
+    vertical_force_N: float | np.ndarray, registration_force_N: float | np.ndarray
+) -> float | np.ndarray:
+    """Inclination of a steady arm at rest from the forces it carries, ``tan α = V/H``.
+
+    Moment equilibrium of the hinged arm (see :func:`registration_stiffness_N_m`): the vertical
+    force ``V`` it holds the contact wire with (the static equilibrium's steady-arm force, the
+    arm's own tip share of weight included) and the registration force ``H``. Where ``H = 0``
+    the arm has no registration stiffness and the angle is returned as 0.
+
+    Parameters
+    ----------
+    vertical_force_N
+        Vertical force of the arm on the contact wire at rest [N].
+    registration_force_N
+        Horizontal force of the contact wire on the arm [N].
+
+    Returns
+    -------
+    float or ndarray
+        ``α`` [rad], in (−π/2, π/2).
+    """
+    H = np.abs(np.asarray(registration_force_N, dtype=float))
+    V = np.asarray(vertical_force_N, dtype=float)
+    return np.where(H > 0.0, np.arctan2(V, np.where(H > 0.0, H, 1.0)), 0.0)
 
 
 def round_wire_EI_Nm2(youngs_modulus_kN_mm2: float, cross_section_mm2: float) -> float:
@@ -112,36 +187,14 @@ class SteadyArmProperties:
     clamp_mass_kg
         Mass of the contact-wire clamp at the arm's tip [kg].
     inclination_deg
-        Inclination of the arm to the horizontal [°] (Table B.4); 0 if not given.
+        Inclination of the arm to the horizontal [°] (Table B.4); ``None`` if not given (it
+        then follows from the static equilibrium, :func:`rest_inclination_rad`).
     """
 
     length_m: float
     mass_per_length_kg_m: float
     clamp_mass_kg: float = 0.0
-    inclination_deg: float = 0.0
-
-    def registration_stiffness_N_m(self, registration_force_N: float) -> float:
-        """Vertical stiffness of the arm from the registration (pull-off) force it carries.
-
-        The arm has no elastic vertical stiffness, but it is a hinged bar in tension: lifting
-        its tip by ``w`` turns it by ``w·cos α/L``, and the axial force ``H/cos α`` then has a
-        vertical component ``H·cos α·w/L`` (a pendulum's geometric stiffness).
-
-        Parameters
-        ----------
-        registration_force_N
-            Horizontal force of the contact wire on the arm [N] (tension × zigzag angle).
-
-        Returns
-        -------
-        float
-            ``H·cos α / L`` [N/m].
-        """
-        return (
-            abs(registration_force_N)
-            * math.cos(math.radians(self.inclination_deg))
-            / (self.length_m)
-        )
+    inclination_deg: float | None = None
 
     @property
     def effective_mass_kg(self) -> float:

@@ -42,6 +42,7 @@ GRAVITY_M_S2: float = constants.g
 
 IntArray = NDArray[np.intp]
 FloatArray = NDArray[np.float64]
+BoolArray = NDArray[np.bool_]
 
 FORM_FINDING_MODES = ("design_heights", "dropper_lengths")
 
@@ -242,9 +243,24 @@ class SteadyArms:
         ``m_arm/2 + m_clamp`` [kg], the weight share in ``f_gravity_N``.
     registration_force_N
         Horizontal (pull-off) force of the zigzagged contact wire on the arm [N].
+    length_m
+        Arm length [m].
+    lateral_stiffness_N_m
+        Lateral stiffness of the contact wire at the arm's tip [N/m], ``T·(1/L₁ + 1/L₂)`` of
+        the two adjacent spans (their steady arms hold the wire laterally).
+    inclination_given_rad
+        Inclination of the arm from the data (Table B.4) [rad]; NaN where not given.
+    inclination_rad
+        Inclination at which :attr:`stiffness_N_m` is evaluated [rad]: the given one, else
+        (after the static equilibrium, :meth:`Model.with_steady_arm_inclination`)
+        ``atan(V/H)`` of the arm's forces at rest; 0 before the equilibrium.
+    registration
+        Whether the arm gets its registration stiffness (solver setting
+        ``steady_arm_registration``).
     stiffness_N_m
-        Vertical geometric stiffness of the arm from that force [N/m] (in ``K_supports``; 0
-        where no stagger is given or the option is off).
+        Vertical geometric stiffness of the arm from that force [N/m] (in ``K_supports``;
+        :func:`~ocl_sim.model.components.registration_stiffness_N_m`; 0 where no stagger is
+        given or the option is off).
     """
 
     support: IntArray
@@ -255,6 +271,11 @@ class SteadyArms:
     effective_mass_kg: FloatArray
     static_mass_kg: FloatArray
     registration_force_N: FloatArray
+    length_m: FloatArray
+    lateral_stiffness_N_m: FloatArray
+    inclination_given_rad: FloatArray
+    inclination_rad: FloatArray
+    registration: BoolArray
     stiffness_N_m: FloatArray
 
 
@@ -496,6 +517,40 @@ class Model:
             M=(self.M + sp.diags(dm)).tocsr(),
             f_gravity_N=self.f_gravity_N - GRAVITY_M_S2 * dm,
             dropper_mass_length_m=length_m.copy(),
+        )
+
+    def with_steady_arm_inclination(self, inclination_rad: FloatArray) -> Model:
+        """The same model with the steady arms' registration stiffness at these inclinations.
+
+        Parameters
+        ----------
+        inclination_rad
+            Inclination of each steady arm at rest [rad] (:attr:`SteadyArms.inclination_rad`),
+            e.g. from the static equilibrium (``atan(V/H)``).
+
+        Returns
+        -------
+        Model
+            ``steady_arms.stiffness_N_m`` and ``K_supports`` replaced
+            (:func:`~ocl_sim.model.components.registration_stiffness_N_m`).
+        """
+        from ocl_sim.model.components import registration_stiffness_N_m
+
+        sa = self.steady_arms
+        alpha = np.asarray(inclination_rad, dtype=float)
+        k = np.where(
+            sa.registration,
+            registration_stiffness_N_m(
+                sa.registration_force_N, sa.length_m, alpha, sa.lateral_stiffness_N_m
+            ),
+            0.0,
+        )
+        dk = np.zeros(self.n_dof)
+        np.add.at(dk, sa.dof, k - sa.stiffness_N_m)
+        return replace(
+            self,
+            steady_arms=replace(sa, inclination_rad=alpha.copy(), stiffness_N_m=k),
+            K_supports=(self.K_supports + sp.diags(dk)).tocsr(),
         )
 
     def wire_index(self, name: str) -> int:

@@ -25,13 +25,14 @@ solution of the linear string–beam equations ``K w = f``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from numpy.typing import NDArray
 
+from ocl_sim.model.components import rest_inclination_rad
 from ocl_sim.model.model import Model
 from ocl_sim.solve.prescribed import solve_prescribed
 
@@ -224,6 +225,25 @@ def slack_at_rest_force_N(
     return np.where((rho < 1.0) & (R < 0.0), -(1.0 - rho) * R, 0.0)
 
 
+def _at_rest_inclination(eq: Equilibrium) -> Equilibrium:
+    """The equilibrium with its model's steady-arm stiffness at the arms' rest inclination.
+
+    Where the data give no inclination, the hinged arm's moment equilibrium fixes it:
+    ``tan α = V/H`` with ``V`` the arm's vertical force at rest (A.2.2, A.2.3: the hinge is a
+    fixed point; :func:`~ocl_sim.model.components.rest_inclination_rad`). The arms' DOFs are
+    held in the equilibrium, so their stiffness does not change it.
+    """
+    sa = eq.model.steady_arms
+    if sa.dof.size == 0:
+        return eq
+    alpha = np.where(
+        np.isfinite(sa.inclination_given_rad),
+        sa.inclination_given_rad,
+        rest_inclination_rad(eq.steady_arm_force_N, sa.registration_force_N),
+    )
+    return replace(eq, model=eq.model.with_steady_arm_inclination(alpha))
+
+
 _SOLVERS = {"design_heights": _solve_design_heights, "dropper_lengths": _solve_dropper_lengths}
 
 
@@ -249,7 +269,7 @@ def solve_equilibrium(model: Model) -> Equilibrium:
         If, with ``design_heights``, a dropper ends up in compression (the design geometry
         cannot hang from its droppers).
     """
-    eq = _SOLVERS[model.form_finding](model)
+    eq = _at_rest_inclination(_SOLVERS[model.form_finding](model))
     if eq.dropper_gap_m is not None:
         return eq
     slack = eq.dropper_tension_N <= 0.0

@@ -111,8 +111,15 @@ def test_registration_stiffness_of_the_steady_arm(simple_line):
     arm = eq1.model.steady_arms
     H = 22000.0 * 4 * 0.2 / SPAN  # zigzag ±0.2 m: the wire turns by 4·0.2/L at each support
     np.testing.assert_allclose(arm.registration_force_N, H)
-    np.testing.assert_allclose(arm.stiffness_N_m, H / 1.2)
+    # the arm's rest inclination from its forces at rest, tan α = V/H (A.2.2: fixed hinge)
+    alpha = np.arctan(eq1.steady_arm_force_N / H)
+    np.testing.assert_allclose(arm.inclination_rad, alpha)
+    assert np.all(np.abs(alpha) > 0.05)  # the wire's weight at the support: not horizontal
+    k_y = 22000.0 * 2 / SPAN
+    k = H / (1.2 * np.cos(alpha) ** 3) + k_y * np.tan(alpha) ** 2
+    np.testing.assert_allclose(arm.stiffness_N_m, k)
     e1 = s1.uplift([(tl.contact_wires[0], x0)], force_N=200.0)
     c0 = e0.uplift_m / 200.0
-    alone = 1 / (1 / c0 + H / 1.2)
+    i = int(np.argmin(np.abs(arm.x_m - x0)))
+    alone = 1 / (1 / c0 + arm.stiffness_N_m[i])
     assert alone * (1 - 1e-3) < e1.uplift_m / 200.0 < alone
