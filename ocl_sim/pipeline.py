@@ -603,7 +603,8 @@ def postprocess(
     * Time-domain values (mean, σ, max, min, statistics) from the contact force low-pass
       filtered by ``analysis.filter`` over the whole record, then cut to the section.
     * Band σ (0–5, 5–20, 0–20 Hz) by FFT of the unfiltered force over the section (11.4).
-    * Contact loss from the unfiltered force.
+    * Contact loss from the 0–20 Hz force (9.1, the checked value); the share of the raw force
+      beside it, informative (it depends on the contact stiffness, docs/validation.md 2.2a).
     * Contact-point height and support displacements filtered like the force (9.1); range of
       the contact point over the longest span of the section, overlaps excluded (10.2);
       maximum uplift at each support of the section attributed to each pantograph

@@ -15,8 +15,12 @@ Definitions (EN 50318:2018 clause 3; the statistical extremes from the draft prE
   samples are uniform in time, so each sample stands for one interval ``Δt`` and the time
   fraction is the fraction of samples — this is the rectangle rule, exact to one ``Δt`` per
   loss event. A penalty contact law returns exactly 0 N during a loss, which is why ``≤`` and
-  not ``<`` is used. Count it on the *unfiltered* force (``raw_force_N``): a low-pass filter
-  smooths the zero plateaus away and may even turn a short loss into a positive minimum.
+  not ``<`` is used. The checked value is counted on the 0–20 Hz filtered force (9.1: outputs
+  are filtered to the frequency range of interest; ``contact_loss_percent`` of the summary).
+  On the unfiltered force (``raw_force_N``) the share is informative only: a low-pass filter
+  smooths zero plateaus shorter than about one period of the cut-off away, and the short
+  separations it then hides depend on the penalty contact stiffness and do not converge
+  (docs/validation.md 2.2a).
 
 All statistics are computed over the samples passed in: the caller cuts the analysis section
 (9.1) and passes one pantograph at a time (9.1: output for each pantograph).
@@ -96,7 +100,8 @@ def contact_loss_percent(force_N: ArrayLike, *, threshold_N: float = 0.0) -> flo
     Parameters
     ----------
     force_N
-        Uniformly sampled contact force over the analysis section [N], preferably unfiltered.
+        Uniformly sampled contact force over the analysis section [N] (the 0–20 Hz force for
+        the checked value, 9.1; the raw force for the informative share).
     threshold_N
         Force at or below which contact counts as lost [N].
 
@@ -180,7 +185,9 @@ class ContactForceStatistics:
     filtered to exclude frequencies outside that range)."""
     contact_loss_unfiltered_percent: float
     """The same share counted on the unfiltered force (``raw_force_N``) [%]: informative, it
-    includes separations faster than the frequency range of interest."""
+    includes separations faster than the frequency range of interest, and those shorter than
+    about 5 ms depend on the penalty contact stiffness without converging (docs/validation.md
+    2.2a)."""
     contact_loss_threshold_N: float
     """Threshold used for contact loss [N]."""
 
