@@ -15,7 +15,13 @@ from pydantic import ValidationError
 from ocl_sim.errors import ScenarioError
 from ocl_sim.spec.catenary import CatenarySpec
 from ocl_sim.spec.kinds import KINDS, kind_of_file
-from ocl_sim.spec.loader import LoadedDocument, format_loc, load_document, validation_messages
+from ocl_sim.spec.loader import (
+    LoadedDocument,
+    format_loc,
+    load_document,
+    one_line,
+    validation_messages,
+)
 from ocl_sim.spec.rules import catenary_problems, scenario_problems
 from ocl_sim.spec.scenario import Scenario
 
@@ -50,8 +56,13 @@ def validate_document(doc: LoadedDocument) -> Scenario:
         raise ScenarioError(validation_messages(exc, doc)) from None
     problems = scenario_problems(scenario)
     if problems:
-        raise ScenarioError([f"{doc.mark(loc)}: {format_loc(loc)}: {msg}" for loc, msg in problems])
+        raise ScenarioError(_rule_lines(doc, problems))
     return scenario
+
+
+def _rule_lines(doc: LoadedDocument, problems) -> list[str]:
+    """One located line per cross-field problem (names quoted from the file kept on one line)."""
+    return [f"{doc.mark(loc)}: {format_loc(loc)}: {one_line(msg)}" for loc, msg in problems]
 
 
 def load_scenario(path: str | Path) -> LoadedScenario:
@@ -94,9 +105,7 @@ def validate_file(path: str | Path) -> str:
     if isinstance(model, CatenarySpec):
         problems = list(catenary_problems(model, base=()))
         if problems:
-            raise ScenarioError(
-                [f"{doc.mark(loc)}: {format_loc(loc)}: {msg}" for loc, msg in problems]
-            )
+            raise ScenarioError(_rule_lines(doc, problems))
     return kind
 
 

@@ -5,9 +5,9 @@ implicit type coercion from strings (``"55"`` is not a length). Models only desc
 compute (numerics live in ``ocl_sim.model`` and ``ocl_sim.solve``).
 """
 
-from typing import Annotated
+from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
 
 #: A strictly positive finite float.
 PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
@@ -15,6 +15,17 @@ PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 NonNegativeFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
 #: Any finite float.
 FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
+
+
+def _integer_only(value: Any) -> Any:
+    # ``Literal[1, 2]`` compares with ``==``, so ``true`` and ``1.0`` would pass as ``1``.
+    if isinstance(value, (bool, float)):
+        raise ValueError("expected the integer 1 or 2, not true/false or a decimal number")
+    return value
+
+
+#: One or two (wires, steady arms): an integer, never ``true`` or ``1.0``.
+OneOrTwo = Annotated[Literal[1, 2], BeforeValidator(_integer_only)]
 
 
 class StrictModel(BaseModel):

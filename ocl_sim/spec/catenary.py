@@ -10,7 +10,13 @@ from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
-from ocl_sim.spec.base import FiniteFloat, NonNegativeFloat, PositiveFloat, StrictModel
+from ocl_sim.spec.base import (
+    FiniteFloat,
+    NonNegativeFloat,
+    OneOrTwo,
+    PositiveFloat,
+    StrictModel,
+)
 
 
 class WireSpec(StrictModel):
@@ -29,7 +35,7 @@ class WireSpec(StrictModel):
 class ContactWireSpec(WireSpec):
     """The contact wire(s) of every tension length."""
 
-    count: Literal[1, 2] = 1
+    count: OneOrTwo = 1
     """Number of parallel contact wires (2: twin contact wires, Table A.1 DC simple)."""
 
 
@@ -75,10 +81,12 @@ class SteadyArmSpec(StrictModel):
     mass_per_length_kg_m: NonNegativeFloat
     clamp_mass_kg: NonNegativeFloat = 0.0
     """Mass of the contact-wire clip at the steady arm [kg]."""
-    count: Literal[1, 2] = 1
+    count: OneOrTwo = 1
     """Steady arms per support (one per contact wire)."""
     inclination_deg: FiniteFloat | None = None
-    """Inclination of the arm (Table B.4); informative."""
+    """Inclination of the arm to the horizontal [°] (Table B.4); where not given it follows from
+    the static equilibrium, ``tan α = V/H`` (the arm's registration stiffness is evaluated at
+    it, docs/validation.md 2.6)."""
 
 
 class FixedSupport(StrictModel):
@@ -114,7 +122,7 @@ class DropperTableSpec(StrictModel):
     """Contact-wire pre-sag at each dropper [mm]: support height minus design height."""
     cw_heights_m: list[FiniteFloat] | None = None
     """Design contact-wire height at each dropper [m] (Table B.43 "CWH")."""
-    contact_wire: list[Literal[1, 2]] | None = None
+    contact_wire: list[OneOrTwo] | None = None
     """Which contact wire each dropper holds (twin wires, Table A.4 "CW"); default 1."""
     upper_wire: list[Literal["messenger", "stitch"]] | None = None
     """The wire each dropper hangs from; default messenger."""

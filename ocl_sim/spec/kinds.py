@@ -4,7 +4,9 @@ A component file names its kind with the editor schema comment on its first line
 (``# yaml-language-server: $schema=…/catenary.schema.json``); a file without one is a scenario.
 """
 
+import os
 import re
+import stat
 from pathlib import Path
 
 from pydantic import BaseModel
@@ -33,13 +35,25 @@ def schema_filename(kind: str) -> str:
 
 
 def kind_of_file(path: Path) -> str:
-    """The kind a YAML file declares in its schema comment (default ``scenario``)."""
+    """The kind a YAML file declares in its schema comment (default ``scenario``).
+
+    Reads at most the first 4 KiB of a regular file (never blocks on a FIFO nor reads a device
+    for ever); anything else is left to the loader, which reports it.
+    """
     try:
-        with path.open(encoding="utf-8") as fh:
-            for _ in range(3):
-                match = _SCHEMA_RE.search(fh.readline())
-                if match and match.group(1) in KINDS:
-                    return match.group(1)
-    except (OSError, UnicodeDecodeError):
-        pass
+        if not stat.S_ISREG(os.stat(path).st_mode):
+            return "scenario"
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        try:
+            if not stat.S_ISREG(os.fstat(fd).st_mode):
+                return "scenario"
+            head = os.read(fd, 4096)
+        finally:
+            os.close(fd)
+    except (OSError, RuntimeError, ValueError):
+        return "scenario"
+    for line in head.decode("utf-8", errors="replace").splitlines()[:3]:
+        match = _SCHEMA_RE.search(line)
+        if match and match.group(1) in KINDS:
+            return match.group(1)
     return "scenario"
