@@ -24,8 +24,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ocl_sim.atomic import atomic_folder
+from ocl_sim.atomic import check_output_folder, clean_stale, write_text_atomic
+from ocl_sim.errors import ScenarioError
 from ocl_sim.paths import scenarios_dir
+from ocl_sim.workers import die_with_parent
 
 __all__ = [
     "CERTIFICATE_KEYS",
@@ -430,7 +432,16 @@ def write_certificate(
     files = list(paths) if paths else default_scenarios()
     cases = plan_cases(files)
     output_dir = Path(output_dir)
+    # before anything runs: the folder, the case folders and the certificate files
+    check_output_folder(output_dir, ["static", *(c.id for c in cases if c.kind != "static")])
+    statics = [c.id.removeprefix("static-") for c in cases if c.kind == "static"]
+    check_output_folder(output_dir / "static", statics)
+    for name in ("certificate.json", "certificate.html"):
+        if (output_dir / name).is_dir():
+            raise ScenarioError(f"{output_dir / name}: is a folder, expected a file you can write")
     output_dir.mkdir(parents=True, exist_ok=True)
+    clean_stale(output_dir)  # what killed runs left (never a live writer's)
+    clean_stale(output_dir / "static")
     n = jobs if jobs is not None else default_jobs(len(cases))
     t0 = time.perf_counter()
     results: dict[str, dict] = {}
@@ -456,7 +467,10 @@ def write_certificate(
     else:
         # heaviest first so that the pool ends together
         order = sorted(cases, key=lambda c: c.kind == "static")
-        with ProcessPoolExecutor(max_workers=n) as pool:
+        # the workers end with this process, even when it is killed (ocl_sim.workers)
+        with ProcessPoolExecutor(
+            max_workers=n, initializer=die_with_parent, initargs=(os.getpid(),)
+        ) as pool:
             futures = [pool.submit(run_case, c, str(output_dir)) for c in order]
             for fut in as_completed(futures):
                 done(fut.result())
@@ -476,13 +490,10 @@ def write_certificate(
     }
     html = render_certificate_html(cert)
     text = json.dumps(_finite(cert), indent=2, allow_nan=False) + "\n"
-    # certificate files replace each other together (the case folders are written atomically)
-    with atomic_folder(output_dir / ".certificate") as work:
-        (work / "certificate.json").write_text(text, encoding="utf-8")
-        (work / "certificate.html").write_text(html, encoding="utf-8")
-    for name in ("certificate.json", "certificate.html"):
-        os.replace(output_dir / ".certificate" / name, output_dir / name)
-    (output_dir / ".certificate").rmdir()
+    # each certificate file appears whole, in one rename (the case folders are written
+    # atomically too); concurrent certifiers of one folder cannot trip over each other
+    write_text_atomic(output_dir / "certificate.json", text)
+    write_text_atomic(output_dir / "certificate.html", html)
     return cert
 
 

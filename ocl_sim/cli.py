@@ -1,6 +1,7 @@
 """The ``ocl`` command line: thin wrappers that parse, call the pipeline, print and exit.
 
-Exit status: 0 success (every check passed), 1 a check failed, 2 bad input, 3 solver failure.
+Exit status: 0 success (every check passed), 1 a check failed, 2 bad input, 3 solver failure
+or untrustworthy results (verdict "untrustworthy": written, but they neither pass nor fail).
 """
 
 from pathlib import Path
@@ -156,12 +157,14 @@ def static(
     Writes OUTPUT/<scenario name>/static.json and static.html; exit status 0 when every check
     passes, 1 when one fails.
     """
+    from ocl_sim.atomic import check_output_folder
     from ocl_sim.scenario_io import load_scenario
     from ocl_sim.static_check import run_static_check
     from ocl_sim.static_report import static_table_text, write_static_results
 
     try:
         loaded = load_scenario(scenario)
+        check_output_folder(output, [loaded.scenario.name])
         result = run_static_check(loaded.scenario)
     except OclError as exc:
         _fail(exc)
@@ -204,8 +207,10 @@ def run(
 
     Writes OUTPUT/<scenario name>/ with scenario.resolved.yaml, summary.json, timeseries.h5
     and report.txt. Exit status 0 when every check passed (or there were none), 1 when a check
-    failed, 2 for bad input, 3 for a solver failure. Every scenario is loaded and validated
-    before the first one runs. With a folder, --jobs or --executor: a batch (every scenario
+    failed, 2 for bad input, 3 for a solver failure or untrustworthy results. Every scenario is
+    loaded and validated, the names checked to be distinct and OUTPUT to be a folder this
+    process can write (or create) before the first one runs; hidden .tmp-* folders that killed
+    runs left in OUTPUT are removed. With a folder, --jobs or --executor: a batch (every scenario
     under the folders, in parallel; see docs/sweeps.md). --check-convergence (not in a batch):
     two more passages per scenario, at solver.time_step_s/2 and solver.element_length_m/2 with
     the run's uplift, printed as a table and written to convergence.json; verdict and exit
@@ -231,13 +236,22 @@ def run(
         except OclError as exc:
             _fail(exc)
         raise typer.Exit(code)
+    from ocl_sim.atomic import check_output_folder, clean_stale
+    from ocl_sim.sweep import check_distinct_names
+
     loaded = []
     for path in scenarios:
         try:
             loaded.append(load_scenario(path))
         except OclError as exc:
             _fail(exc)
-    verdicts = []
+    try:  # before the first run: one results folder each, and a folder they can go into
+        check_distinct_names(loaded)
+        check_output_folder(output, [item.scenario.name for item in loaded])
+    except OclError as exc:
+        _fail(exc)
+    clean_stale(output)  # the hidden folders that killed runs left (never a live writer's)
+    codes = []
     for item in loaded:
         try:
             result = run_scenario(item, output, progress=not quiet)
@@ -245,7 +259,7 @@ def run(
             _fail(exc)
         summary = result.summary
         failed = [c for c in summary["checks"] if not c["passed"]]
-        verdicts.append(verdict(summary["checks"]))
+        codes.append(result.exit_code)
         counts = check_counts(summary["checks"])
         n, n_pass, n_strict = (
             counts["checks_total"],
@@ -274,9 +288,11 @@ def run(
                 )
         for note in summary["run"].get("advisories", []):
             typer.echo(f"  note: {note}")
+        for reason in summary.get("untrustworthy_reasons", []):
+            typer.echo(f"  UNTRUSTWORTHY {reason}")
         if check_convergence:
             _check_convergence(item, result, quiet)
-    raise typer.Exit(1 if "fail" in verdicts else 0)
+    raise typer.Exit(max(codes, default=0))
 
 
 def _check_convergence(item, result, quiet: bool) -> None:
@@ -296,12 +312,25 @@ def report(
 ) -> None:
     """Render report.html of finished runs again from their own files (no simulation).
 
-    Each RUN_DIR must hold scenario.resolved.yaml, summary.json and timeseries.h5 of one run
-    (the scenario's hash is checked against summary.json). Exit status 0, or 2 for a folder
-    that is not a complete, consistent run folder (nothing is written for it).
+    Each RUN_DIR must hold scenario.resolved.yaml, summary.json and timeseries.h5 of one run,
+    unchanged: each file must have the SHA-256 recorded in the folder's manifest.json, and
+    summary.json the structure of docs/results.md. Every folder is checked before any is
+    written. Exit status 0, or 2 for a folder that is not a complete, unchanged run folder
+    (one line per problem; nothing is written).
     """
-    from ocl_sim.rerender import rerender_report
+    from ocl_sim.rerender import rerender_report, verify_run_folder
 
+    refused = []
+    for run_dir in run_dirs:
+        try:
+            verify_run_folder(run_dir)
+        except OclError as exc:
+            refused.append(exc)
+    for exc in refused:
+        for line in str(exc).splitlines():
+            typer.echo(line, err=True)
+    if refused:
+        raise typer.Exit(max(exc.exit_code for exc in refused))
     for run_dir in run_dirs:
         try:
             path = rerender_report(run_dir)

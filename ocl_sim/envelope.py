@@ -281,9 +281,17 @@ def validated_domains(validated: Path | None = None) -> tuple[list[dict[str, Any
         return [], notes
     notes.append(f"validated cases from the run folders in {validated}")
     out = []
+    from ocl_sim.errors import OclError
+    from ocl_sim.results import read_run_folder
+
     for summary in summaries:
-        data = json.loads(summary.read_text(encoding="utf-8"))
         name = summary.parent.name
+        try:  # only a folder whose files belong together and are unchanged (manifest.json)
+            data = read_run_folder(summary.parent, series=False).summary
+        except OclError as exc:
+            first = exc.messages[0] if getattr(exc, "messages", None) else str(exc)
+            notes.append(f"{name}: not validated: {first}")
+            continue
         resolved = summary.parent / "scenario.resolved.yaml"
         if not resolved.is_file():
             notes.append(f"{name}: no scenario.resolved.yaml, skipped")

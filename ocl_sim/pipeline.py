@@ -11,7 +11,7 @@ from __future__ import annotations
 import hashlib
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -25,6 +25,7 @@ from ocl_sim.model.compile import compile_model
 from ocl_sim.model.model import Model
 from ocl_sim.model.options import apply_dynamic_options
 from ocl_sim.model.pantograph import pantograph_chain, pantograph_matrices, uplift_force_for_mean
+from ocl_sim.plausibility import plan_advisories, result_sanity_reasons
 from ocl_sim.post.bands import band_std
 from ocl_sim.post.filters import butterworth_lowpass, filter_info
 from ocl_sim.post.statistics import contact_force_statistics
@@ -34,8 +35,9 @@ from ocl_sim.post.uplift import (
     max_uplift_at_supports,
     passage_times_s,
 )
-from ocl_sim.results import TimeSeries, write_summary, write_timeseries
+from ocl_sim.results import TimeSeries, write_manifest, write_summary, write_timeseries
 from ocl_sim.scenario_io import LoadedScenario, resolved_yaml
+from ocl_sim.solve.banded import ColumnCacheFullError
 from ocl_sim.solve.dynamic import DynamicSettings, PantographInput, Simulation, simulate
 from ocl_sim.solve.equilibrium import Equilibrium, solve_equilibrium
 from ocl_sim.spec.scenario import Scenario
@@ -47,6 +49,7 @@ __all__ = [
     "ADVISORY_RUN_IN_SPANS",
     "ADVISORY_TRAVEL_PER_STEP_ELEMENTS",
     "PRECISION_RULE",
+    "UNTRUSTWORTHY",
     "MIN_RUN_IN_SPANS",
     "Prepared",
     "RunPlan",
@@ -357,9 +360,11 @@ def plan_run(model: Model, scenario: Scenario, settings: DynamicSettings | None 
     ends :data:`TAIL_S` after the rearmost pantograph left the section, and by then the leading
     one must still be :data:`END_CLEARANCE_SPANS` spans from the end of the line.
 
-    Advisories (not errors): a run-in shorter than :data:`ADVISORY_RUN_IN_SPANS`, and a time
+    Advisories (not errors): a run-in shorter than :data:`ADVISORY_RUN_IN_SPANS`, a time
     step too coarse for the mesh or for 0–20 Hz (:func:`discretisation_advisories`, with the
-    time step and integrator of ``settings``, default the scenario's).
+    time step and integrator of ``settings``, default the scenario's), and the physical
+    plausibility advisories of :func:`ocl_sim.plausibility.plan_advisories` (v/c above 0.7, an
+    estimated uplift above the system height, droppers far softer than the wires).
 
     Raises
     ------
@@ -418,6 +423,7 @@ def plan_run(model: Model, scenario: Scenario, settings: DynamicSettings | None 
     advisories += discretisation_advisories(
         v, s.time_step_s, _longest_contact_element_m(model), s.hht_alpha
     )
+    advisories += plan_advisories(model, scenario)
     return RunPlan(
         speed_m_s=v,
         distances_m=dist,
@@ -556,6 +562,12 @@ def simulate_scenario(
     eq = prep.equilibrium
     try:
         return _simulate(prep, eq, forces_N, progress, keep_system)
+    except ColumnCacheFullError as exc:
+        raise SolverError(
+            f"{exc}: the contact force lifts the contact wire off so many droppers at once that "
+            "the solver cannot hold them; check operation.train[].force (Table 3: 143-169 N) "
+            "and the dropper and wire data"
+        ) from exc
     except (np.linalg.LinAlgError, FloatingPointError, OverflowError) as exc:
         raise SolverError(
             f"numerical failure in the dynamic solver ({exc}); reduce solver.time_step_s or "
@@ -910,12 +922,21 @@ def _labelled_uplift_mm(res: dict[str, Any], quantity: str) -> float:
     return max(vals) if vals else float("nan")
 
 
-def verdict(checks: list[dict[str, Any]], strict: bool = False) -> str:
-    """``"none"`` without checks, else ``"pass"`` or ``"fail"``.
+#: Verdict of a run whose results fail the sanity check of
+#: :func:`ocl_sim.plausibility.result_sanity_reasons` (exit status 3, :attr:`RunResult.exit_code`).
+UNTRUSTWORTHY = "untrustworthy"
+
+
+def verdict(checks: list[dict[str, Any]], strict: bool = False, reasons: Sequence[str] = ()) -> str:
+    """``"untrustworthy"`` with sanity reasons, ``"none"`` without checks, else pass or fail.
 
     ``strict``: by ``passed_strict`` (no rounding to the printed precision) instead of
-    ``passed``, the basis of the run's verdict.
+    ``passed``, the basis of the run's verdict. ``reasons``: why the results cannot be trusted
+    (:func:`ocl_sim.plausibility.result_sanity_reasons`); any reason makes the verdict
+    :data:`UNTRUSTWORTHY` whatever the checks say — such results neither pass nor fail.
     """
+    if reasons:
+        return UNTRUSTWORTHY
     if not checks:
         return "none"
     if strict:
@@ -937,8 +958,14 @@ class RunResult:
 
     @property
     def exit_code(self) -> int:
-        """0 when every check passed (or none), 1 when one failed."""
-        return 1 if self.summary["verdict"] == "fail" else 0
+        """0 when every check passed (or none), 1 when one failed, 3 when untrustworthy.
+
+        Untrustworthy results (``verdict: "untrustworthy"``) are a failure of the computation
+        to represent the case, not a result of the checks, so they share the solver failure's
+        status 3: a script reading 1 as "the model fails validation" must not read them so.
+        """
+        v = self.summary["verdict"]
+        return 3 if v == UNTRUSTWORTHY else 1 if v == "fail" else 0
 
 
 class _Progress:
@@ -1025,6 +1052,8 @@ def run_scenario(loaded: LoadedScenario, output_dir: Path, progress: bool = True
         (work / "report.html").write_text(
             render_run_report(loaded, prep, summary, series), encoding="utf-8"
         )
+        # last: the SHA-256 of the files above, which ocl report checks (docs/results.md)
+        write_manifest(work)
     return RunResult(folder, summary, series, sim, passes, forces)
 
 
@@ -1066,8 +1095,14 @@ def build_summary(
     forces: list[float],
     passes: int,
 ) -> dict[str, Any]:
-    """The ``summary.json`` contract of docs/results.md."""
+    """The ``summary.json`` contract of docs/results.md.
+
+    ``trustworthy`` / ``untrustworthy_reasons``: the result sanity check
+    (:func:`ocl_sim.plausibility.result_sanity_reasons`); with a reason the verdicts are
+    ``"untrustworthy"`` (:func:`verdict`), never ``"pass"``.
+    """
     sc = prep.scenario
+    reasons = result_sanity_reasons(results, prep.equilibrium.model)
     flt = sc.analysis.filter
     info = filter_info(flt.order, flt.cutoff_Hz, flt.zero_phase)
     info["kind"] = flt.kind
@@ -1101,8 +1136,10 @@ def build_summary(
         "pantographs": results,
         "checks": checks,
         **check_counts(checks),
-        "verdict": verdict(checks),
-        "verdict_strict": verdict(checks, strict=True),
+        "trustworthy": not reasons,
+        "untrustworthy_reasons": reasons,
+        "verdict": verdict(checks, reasons=reasons),
+        "verdict_strict": verdict(checks, strict=True, reasons=reasons),
     }
 
 
@@ -1153,6 +1190,11 @@ def report_text(summary: dict[str, Any]) -> str:
             )
         lines += ["", PRECISION_RULE]
     lines += ["", f"verdict: {summary['verdict']}"]
+    reasons = summary.get("untrustworthy_reasons") or []
+    if reasons:
+        lines[-1] += " (the results cannot be trusted; the checks above do not count)"
+        lines += [f"  untrustworthy: {r}" for r in reasons]
+        return "\n".join(lines) + "\n"
     counts = check_counts(summary["checks"])
     if counts["checks_passed_strict"] != counts["checks_passed"]:
         lines[-1] += (

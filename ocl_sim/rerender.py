@@ -4,22 +4,73 @@ A run folder (docs/results.md) holds everything the report is made of: the resol
 ``summary.json`` and ``timeseries.h5``. Rendering again needs no simulation — only the compiled
 model and its static equilibrium, which are cheap and deterministic — so a report can be
 refreshed after a change of the template or the plots, or rendered for a run whose report
-was deleted. The folder must be consistent: the resolved scenario's SHA-256 has to be the
-``input_sha256`` recorded in ``summary.json``. The new ``report.html`` replaces the old one
-in one rename; on any error nothing is written.
+was deleted. The folder must be one run's, unchanged (:func:`ocl_sim.results.read_run_folder`):
+every file has the SHA-256 that ``manifest.json`` records, ``summary.json`` has the structure
+of docs/results.md and the resolved scenario's SHA-256 is its ``input_sha256``. The new
+``report.html`` replaces the old one in one rename; on any error nothing is written.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from ocl_sim.atomic import write_text_atomic
 from ocl_sim.errors import ScenarioError
+from ocl_sim.results import BOUND_FILES
 
-__all__ = ["RUN_FILES", "rerender_report"]
+__all__ = ["RUN_FILES", "render_folder_report", "rerender_report", "verify_run_folder"]
 
-#: Files a run folder must hold to re-render its report.
-RUN_FILES = ("scenario.resolved.yaml", "summary.json", "timeseries.h5")
+#: Files a run folder must hold to re-render its report (besides ``manifest.json``).
+RUN_FILES = BOUND_FILES
+
+
+def verify_run_folder(run_dir: Path) -> None:
+    """Check that ``run_dir`` is an unchanged run folder, without reading its time series
+    into memory (``ocl report`` checks every folder before it writes into any).
+
+    Raises
+    ------
+    ScenarioError
+        As :func:`ocl_sim.results.read_run_folder` (exit status 2).
+    """
+    from ocl_sim.results import read_run_folder
+
+    read_run_folder(Path(run_dir), series=False)
+
+
+def render_folder_report(run_dir: Path, date: str | None = None) -> str:
+    """The ``report.html`` text of a verified run folder (nothing is written).
+
+    Raises
+    ------
+    ScenarioError
+        The folder's files do not belong together, were edited or cannot be read, or
+        ``summary.json`` cannot be rendered (exit status 2).
+    """
+    import jinja2
+
+    from ocl_sim.pipeline import prepare
+    from ocl_sim.report import render_run_report
+    from ocl_sim.results import read_run_folder
+
+    run = read_run_folder(Path(run_dir))
+    prep = prepare(run.loaded.scenario)
+    try:
+        return render_run_report(
+            run.loaded, prep, run.summary, run.series, date=date, rerendered=True
+        )
+    except (
+        KeyError,
+        TypeError,
+        ValueError,
+        IndexError,
+        AttributeError,
+        jinja2.UndefinedError,
+    ) as exc:
+        # summary_problems() admits what ocl run writes; this is only a last guard
+        raise ScenarioError(
+            f"{Path(run_dir) / 'summary.json'}: cannot be rendered ({type(exc).__name__}: "
+            f"{exc}), expected the summary.json that ocl run writes"
+        ) from None
 
 
 def rerender_report(run_dir: Path, date: str | None = None) -> Path:
@@ -40,42 +91,13 @@ def rerender_report(run_dir: Path, date: str | None = None) -> Path:
     Raises
     ------
     ScenarioError
-        The folder is not a complete run folder, its files cannot be read, or the resolved
+        The folder is not a complete run folder, its files cannot be read, do not match
+        ``manifest.json`` (edited, or of different runs) or are malformed, or the resolved
         scenario is not the one ``summary.json`` was computed from (exit status 2).
     """
-    from ocl_sim.pipeline import input_sha256, prepare
-    from ocl_sim.report import render_run_report
-    from ocl_sim.results import read_summary, read_timeseries
-    from ocl_sim.scenario_io import load_scenario
+    from ocl_sim.atomic import write_text_atomic
 
-    run_dir = Path(run_dir)
-    if not run_dir.is_dir():
-        raise ScenarioError(f"{run_dir}: not a folder; expected a run folder written by ocl run")
-    missing = [name for name in RUN_FILES if not (run_dir / name).is_file()]
-    if missing:
-        raise ScenarioError(
-            f"{run_dir}: not a run folder: {', '.join(missing)} missing; "
-            "expected the folder that ocl run wrote (results/<scenario name>/)"
-        )
-    loaded = load_scenario(run_dir / "scenario.resolved.yaml")
-    try:
-        summary = read_summary(run_dir / "summary.json")
-    except ValueError as exc:
-        raise ScenarioError(f"{run_dir / 'summary.json'}: not valid JSON ({exc})") from exc
-    recorded = summary.get("input_sha256")
-    actual = input_sha256(loaded.scenario)
-    if recorded != actual:
-        raise ScenarioError(
-            f"{run_dir / 'scenario.resolved.yaml'}: does not match summary.json "
-            f"(input_sha256 {str(recorded)[:12]}…, the file gives {actual[:12]}…); "
-            "expected the files of one run — run the scenario again"
-        )
-    try:
-        series = read_timeseries(run_dir / "timeseries.h5")
-    except (OSError, KeyError, ValueError) as exc:
-        raise ScenarioError(f"{run_dir / 'timeseries.h5'}: cannot be read ({exc})") from exc
-    prep = prepare(loaded.scenario)
-    html = render_run_report(loaded, prep, summary, series, date=date, rerendered=True)
-    target = run_dir / "report.html"
+    html = render_folder_report(run_dir, date=date)
+    target = Path(run_dir) / "report.html"
     write_text_atomic(target, html)
     return target

@@ -20,12 +20,14 @@ it. See docs/sweeps.md.
 
 from __future__ import annotations
 
+import collections
 import copy
 import csv
 import hashlib
 import io
 import itertools
 import json
+import marshal
 import math
 import os
 import re
@@ -33,8 +35,9 @@ import shutil
 import sys
 import tempfile
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -59,9 +62,12 @@ __all__ = [
     "Case",
     "Outcome",
     "Sweep",
+    "SweepPlan",
     "cache_key",
+    "check_distinct_names",
     "complete_result",
     "load_sweep",
+    "plan_sweep",
     "run_batch",
     "run_sweep",
     "summary_rows",
@@ -101,9 +107,10 @@ class Case:
         """The resolved scenario YAML (``scenario.resolved.yaml``)."""
         return resolved_yaml(self.scenario)
 
-    @property
+    @cached_property
     def key(self) -> str:
-        """The cache key: :func:`cache_key` of the resolved scenario."""
+        """The cache key: :func:`cache_key` of the resolved scenario (computed once: dumping
+        the YAML takes milliseconds)."""
         return cache_key(self.resolved)
 
 
@@ -137,7 +144,9 @@ def _value_label(value: Any, index: int) -> str:
     return f"v{index + 1}"
 
 
-def case_ids(combos: list[list[tuple[str, Any, int]]], varied: tuple[str, ...]) -> list[str]:
+def case_ids(
+    combos: Sequence[Sequence[tuple[str, Any, int]]], varied: tuple[str, ...]
+) -> list[str]:
     """Readable, unique case ids from the varied fields (``speed_kmh-250_n_spans-9``).
 
     A field is named by its last name (the whole path where two varied fields share it); a
@@ -156,11 +165,16 @@ def case_ids(combos: list[list[tuple[str, Any, int]]], varied: tuple[str, ...]) 
         if len(text) > 100:
             text = f"case-{n + 1:04d}"
         ids.append(text)
+    # an id given to several cases: each but the last gets a number (``current`` counts the
+    # ids as they now are, renamed ones included; a linear pass, not ids.count per case)
+    current = collections.Counter(ids)
     seen: dict[str, int] = {}
     for n, text in enumerate(ids):
-        if ids.count(text) > 1:
+        if current[text] > 1:
             seen[text] = seen.get(text, 0) + 1
             ids[n] = f"{text[:90]}-{seen[text]}"
+            current[text] -= 1
+            current[ids[n]] += 1
     return ids
 
 
@@ -222,6 +236,118 @@ def load_sweep(path: str | Path) -> Sweep:
     ScenarioError
         With one ``file:line:col: field.path: message`` line per problem (exit status 2).
     """
+    plan = plan_sweep(path)
+    cases, errors = [], []
+    for case, problems in plan.iter_cases():
+        if case is not None:
+            cases.append(case)
+        elif _add_problems(errors, problems):
+            break
+    if errors:
+        raise ScenarioError(errors)
+    return Sweep(
+        spec=plan.spec,
+        path=plan.path,
+        base=plan.base,
+        fields=plan.fields,
+        varied=plan.varied,
+        cases=tuple(cases),
+    )
+
+
+def _add_problems(errors: list[str], problems: list[str]) -> bool:
+    """Add a case's problem lines not yet reported (one per place and message); True once
+    :data:`MAX_CASE_ERRORS` are there."""
+    for line in problems:
+        if not any(e.split(" (case ")[0] == line.split(" (case ")[0] for e in errors):
+            errors.append(line)
+    return len(errors) >= MAX_CASE_ERRORS
+
+
+@dataclass(frozen=True)
+class SweepPlan:
+    """A sweep file checked up to its cases (schema, field paths against the base, case ids);
+    the cases are made and validated one at a time by :meth:`iter_cases`."""
+
+    spec: SweepSpec
+    path: Path
+    base: Path
+    fields: tuple[str, ...]
+    varied: tuple[str, ...]
+    ids: tuple[str, ...]
+    """The case ids, in the order of the cases."""
+    combos: tuple[tuple[tuple[str, Any, int], ...], ...]
+    """Per case: (field path, value, index in its list) of every grid and zip field."""
+    doc: LoadedDocument = field(repr=False)
+    base_doc: LoadedDocument = field(repr=False)
+    base_data: dict = field(repr=False)
+    locs: dict[str, Loc] = field(repr=False)
+    inputs: dict[str, str] = field(repr=False)
+
+    @property
+    def n_cases(self) -> int:
+        return len(self.ids)
+
+    def iter_cases(self) -> Iterator[tuple[Case | None, list[str]]]:
+        """Each case in order: ``(case, [])``, or ``(None, problems)`` for an invalid one
+        (``file:line:col: field.path: message (case …)`` lines)."""
+        section_of = {p: ("grid" if p in self.spec.grid else "zip") for p in self.fields}
+        for case_id, combo in zip(self.ids, self.combos, strict=True):
+            # the resolved base holds JSON types only: marshal copies it exactly, and fast
+            data = marshal.loads(marshal.dumps(self.base_data))
+            for p, value, _ in combo:
+                _set(data, self.locs[p], value)
+            data["name"] = case_id
+            try:
+                # the base's marks serve a valid case; an invalid one is validated again below
+                # with the marks of the values the sweep set, for located messages
+                scenario = validate_document(
+                    LoadedDocument(data=data, marks=self.base_doc.marks, files=self.base_doc.files)
+                )
+            except ScenarioError:
+                yield None, self._problems(case_id, combo, data, section_of)
+                continue
+            values = {p: v for p, v, _ in combo}
+            yield Case(case_id, scenario, values, self.inputs), []
+
+    def _problems(
+        self, case_id: str, combo: tuple, data: dict, section_of: dict[str, str]
+    ) -> list[str]:
+        marks = dict(self.base_doc.marks)
+        where = []
+        for p, value, i in combo:
+            loc = self.locs[p]
+            for k in [k for k in marks if k[: len(loc)] == loc]:
+                del marks[k]
+            src = ("sweep", section_of[p], p, i)
+            for k, m in self.doc.marks.items():
+                if k[: len(src)] == src:
+                    marks[(*loc, *k[len(src) :])] = m
+            where.append(f"{p}={json.dumps(value)} at {self.doc.mark(src)}")
+        case_doc = LoadedDocument(data=data, marks=marks, files=list(self.base_doc.files))
+        try:
+            validate_document(case_doc)
+        except ScenarioError as exc:
+            messages = exc.messages
+        else:  # pragma: no cover - the same data failed a moment ago
+            messages = [f"{self.doc.mark(())}: (document): invalid case"]
+        out = []
+        for line in messages:
+            if not line.startswith(str(Path(display_path(self.path)))):
+                out.append(f"{line} (case {case_id}: {', '.join(where) or 'the base'})")
+            else:
+                out.append(f"{line} (case {case_id})")
+        return out
+
+
+def plan_sweep(path: str | Path) -> SweepPlan:
+    """Load a sweep file and check everything but the cases themselves (see :func:`load_sweep`).
+
+    Raises
+    ------
+    ScenarioError
+        With one ``file:line:col: field.path: message`` line per problem (exit status 2).
+    """
     path = Path(path)
     doc = load_document(path)
     if not isinstance(doc.data, dict):
@@ -276,54 +402,24 @@ def load_sweep(path: str | Path) -> Sweep:
     if spec.zip_:
         n = len(next(iter(spec.zip_.values())))
         axes.append([[(p, vs[i], i) for p, vs in spec.zip_.items()] for i in range(n)])
-    combos = [sum(c, []) for c in itertools.product(*axes)]
+    combos = [tuple(itertools.chain.from_iterable(c)) for c in itertools.product(*axes)]
     varied = tuple(p for p in paths if len((spec.grid | spec.zip_)[p]) > 1)
     ids = case_ids(combos, varied)
-    section_of = {p: ("grid" if p in spec.grid else "zip") for p in paths}
     inputs = {display_path(path): hashlib.sha256(path.read_bytes()).hexdigest()}
     inputs.update(base.input_hashes())
-
-    cases, errors = [], []
-    for case_id, combo in zip(ids, combos, strict=True):
-        data = copy.deepcopy(base_data)
-        marks = dict(base_doc.marks)
-        where = []
-        for p, value, i in combo:
-            loc = locs[p]
-            _set(data, loc, value)
-            for k in [k for k in marks if k[: len(loc)] == loc]:
-                del marks[k]
-            src = ("sweep", section_of[p], p, i)
-            for k, m in doc.marks.items():
-                if k[: len(src)] == src:
-                    marks[(*loc, *k[len(src) :])] = m
-            where.append(f"{p}={json.dumps(value)} at {doc.mark(src)}")
-        data["name"] = case_id
-        case_doc = LoadedDocument(data=data, marks=marks, files=list(base_doc.files))
-        try:
-            scenario = validate_document(case_doc)
-        except ScenarioError as exc:
-            for line in exc.messages:
-                if not line.startswith(str(Path(display_path(path)))):
-                    line = f"{line} (case {case_id}: {', '.join(where) or 'the base'})"
-                else:
-                    line = f"{line} (case {case_id})"
-                if not any(e.split(" (case ")[0] == line.split(" (case ")[0] for e in errors):
-                    errors.append(line)
-            if len(errors) >= MAX_CASE_ERRORS:
-                break
-            continue
-        values = {p: v for p, v, _ in combo}
-        cases.append(Case(case_id, scenario, values, inputs))
-    if errors:
-        raise ScenarioError(errors)
-    return Sweep(
+    return SweepPlan(
         spec=spec,
         path=path.resolve(),
         base=base_path,
         fields=tuple(paths),
         varied=varied,
-        cases=tuple(cases),
+        ids=tuple(ids),
+        combos=tuple(combos),
+        doc=doc,
+        base_doc=base_doc,
+        base_data=base_data,
+        locs=locs,
+        inputs=inputs,
     )
 
 
@@ -397,14 +493,17 @@ def _write_files(folder: Path, files: dict[str, bytes]) -> None:
 
 def complete_result(folder: Path, key: str) -> bool:
     """Whether ``folder`` holds a complete ``ocl run`` result whose cache key is ``key``."""
+    from ocl_sim.errors import OclError
+    from ocl_sim.results import read_run_folder
+
     if not all((folder / name).is_file() for name in RESULT_FILES):
         return False
     try:
-        summary = json.loads((folder / "summary.json").read_text(encoding="utf-8"))
+        run = read_run_folder(folder, series=False)
         resolved = (folder / "scenario.resolved.yaml").read_text(encoding="utf-8")
-    except (OSError, ValueError):
-        return False
-    return cache_key(resolved, str(summary.get("ocl_sim_version"))) == key
+    except (OclError, OSError, ValueError):
+        return False  # edited, of another run, or without manifest.json: run it again
+    return cache_key(resolved, str(run.summary.get("ocl_sim_version"))) == key
 
 
 # -- executors --------------------------------------------------------------------------------
@@ -419,8 +518,14 @@ def _local(cases: list[Case], out_dir: Path, jobs: int, done: Callable[[Outcome]
     saved = {k: os.environ.get(k) for k in _WORKER_ENV}
     for k, v in _WORKER_ENV.items():
         os.environ.setdefault(k, v)
+    from ocl_sim.workers import die_with_parent
+
+    # workers end with this process, even when it is killed (docs/sweeps.md)
     pool = cf.ProcessPoolExecutor(
-        max_workers=min(jobs, len(cases)), mp_context=multiprocessing.get_context("spawn")
+        max_workers=min(jobs, len(cases)),
+        mp_context=multiprocessing.get_context("spawn"),
+        initializer=die_with_parent,
+        initargs=(os.getpid(),),
     )
     try:
         futures = {pool.submit(_run_case, c, str(out_dir)): c for c in cases}
@@ -575,14 +680,24 @@ class SweepResult:
         return max((o.exit_code for o in self.outcomes), default=0)
 
 
+_PART = re.compile(r"^\..+\.(?P<pid>\d+)\.part$")
+#: Temporary folders of earlier versions (``mkdtemp`` names, no writer in them): a sweep
+#: removes them as it always did.
+_UNNAMED_TEMP = re.compile(r"^\.(tmp|old)-.+-[A-Za-z0-9_]{8}$")
+
+
 def _clean(root: Path) -> None:
-    """Remove what a killed sweep left: the summary files, hidden temporary folders."""
+    """Remove what a killed sweep left: the summary files, the hidden temporary folders and
+    files of writers that are gone (:func:`ocl_sim.atomic.clean_stale`; never a live one's)."""
+    from ocl_sim.atomic import _TEMP, _pid_alive, clean_stale
+
     for name in SWEEP_FILES:
         (root / name).unlink(missing_ok=True)
+    clean_stale(root)
     for p in root.iterdir():
-        if p.is_dir() and (p.name.startswith(".tmp-") or p.name.startswith(".old-")):
+        if p.is_dir() and not _TEMP.match(p.name) and _UNNAMED_TEMP.match(p.name):
             shutil.rmtree(p, ignore_errors=True)
-        elif p.name.startswith(".") and p.name.endswith(".part"):
+        elif (m := _PART.match(p.name)) and not _pid_alive(int(m["pid"])):
             p.unlink(missing_ok=True)
 
 
@@ -618,7 +733,10 @@ def run_sweep(
     t0 = time.perf_counter()
     stream = stream or sys.stderr
     jobs = jobs or default_jobs()
+    from ocl_sim.atomic import check_output_folder
+
     root = Path(output_dir) / sweep.spec.name
+    check_output_folder(Path(output_dir), [sweep.spec.name])  # before anything runs or is written
     root.mkdir(parents=True, exist_ok=True)
     _clean(root)
     outcomes: dict[str, Outcome] = {}
@@ -656,7 +774,7 @@ def run_sweep(
         if o.status == "cached":
             s = _read_summary(root / o.id)
             o.verdict = s.get("verdict") if s else None
-            o.exit_code = 1 if o.verdict == "fail" else 0
+            o.exit_code = 3 if o.verdict == "untrustworthy" else 1 if o.verdict == "fail" else 0
     rows, columns = summary_rows(sweep, root, ordered)
     _atomic_write(root / "summary.csv", _csv_text(rows, columns))
     _atomic_write(root / "index.html", render_index(sweep, rows, columns))
@@ -836,6 +954,41 @@ def render_index(sweep: Sweep, rows: list[dict[str, Any]], columns: list[str]) -
 
 
 # -- batches ----------------------------------------------------------------------------------
+def _name_mark(path: Path) -> str:
+    """Where ``name`` is written in a scenario file (``file:line:col``)."""
+    try:
+        return str(load_document(path).mark(("name",)))
+    except Exception:  # noqa: BLE001 - only for the message: the file loaded a moment ago
+        return f"{display_path(path)}:1:1"
+
+
+def check_distinct_names(loaded: Iterable[LoadedScenario]) -> None:
+    """Every scenario of one ``ocl run`` needs a name of its own (its results folder).
+
+    Raises
+    ------
+    ScenarioError
+        One line per scenario whose name an earlier one has, at its ``name`` (exit 2).
+    """
+    first: dict[str, LoadedScenario] = {}
+    problems = []
+    for item in loaded:
+        name = item.scenario.name
+        other = first.setdefault(name, item)
+        if other is item:
+            continue
+        if Path(other.path).resolve() == Path(item.path).resolve():
+            why = f"{display_path(item.path)} is given twice"
+        else:
+            why = f"{name!r} is also the name of {display_path(other.path)}"
+        problems.append(
+            f"{_name_mark(item.path)}: name: {why}, expected distinct names (one results "
+            "folder each)"
+        )
+    if problems:
+        raise ScenarioError(problems)
+
+
 def batch_cases(loaded: Iterable[LoadedScenario]) -> list[Case]:
     """One case per scenario, named by the scenario (``ocl run DIR/ --jobs N``).
 
@@ -844,18 +997,9 @@ def batch_cases(loaded: Iterable[LoadedScenario]) -> list[Case]:
     ScenarioError
         If two scenarios share a name (they would share a results folder).
     """
-    cases: list[Case] = []
-    where: dict[str, Path] = {}
-    for item in loaded:
-        name = item.scenario.name
-        if name in where:
-            raise ScenarioError(
-                f"{display_path(item.path)}:1:1: name: {name!r} is also the name of "
-                f"{display_path(where[name])}, expected distinct names (one results folder each)"
-            )
-        where[name] = item.path
-        cases.append(Case(name, item.scenario, {}, item.input_hashes()))
-    return cases
+    loaded = list(loaded)
+    check_distinct_names(loaded)
+    return [Case(i.scenario.name, i.scenario, {}, i.input_hashes()) for i in loaded]
 
 
 def run_batch(
@@ -868,7 +1012,11 @@ def run_batch(
 ) -> list[Outcome]:
     """Run scenarios in parallel into ``output_dir/<name>/``; a failing one does not stop the
     others. Returns the outcomes in the order of ``loaded``."""
+    from ocl_sim.atomic import check_output_folder, clean_stale
+
     cases = batch_cases(loaded)
+    check_output_folder(Path(output_dir), [c.id for c in cases])  # before anything runs
+    clean_stale(Path(output_dir))
     outcomes: dict[str, Outcome] = {}
 
     def record(o: Outcome) -> None:
@@ -880,14 +1028,18 @@ def run_batch(
     return [outcomes[c.id] for c in cases]
 
 
+def describe_case(case: Case, varied: Iterable[str]) -> str:
+    """One line: id, the values of the varied fields, cache key (``--dry-run``)."""
+    return (
+        f"{case.id}  "
+        + "  ".join(f"{p}={json.dumps(case.values[p])}" for p in varied)
+        + f"  key {case.key[:12]}"
+    )
+
+
 def describe_cases(sweep: Sweep) -> list[str]:
-    """One line per case: id, the values of the varied fields, cache key (``--dry-run``)."""
-    return [
-        f"{c.id}  "
-        + "  ".join(f"{p}={json.dumps(c.values[p])}" for p in sweep.varied)
-        + f"  key {c.key[:12]}"
-        for c in sweep.cases
-    ]
+    """:func:`describe_case` of every case."""
+    return [describe_case(c, sweep.varied) for c in sweep.cases]
 
 
 # -- command-line entry points (called by ocl_sim.cli) ----------------------------------------
@@ -928,7 +1080,11 @@ def batch_command(
     files = scenario_files(paths)
     if not files:
         raise ScenarioError(f"{' '.join(map(str, paths))}: no scenario files found")
+    from ocl_sim.atomic import check_output_folder
+
     loaded = [load_scenario(f) for f in files]
+    check_distinct_names(loaded)
+    check_output_folder(Path(output), [i.scenario.name for i in loaded])
     jobs = jobs or default_jobs()
     if not quiet:
         echo(f"{len(loaded)} scenarios on {executor} ({jobs} jobs)", err=True)
@@ -986,19 +1142,17 @@ def sweep_command(
 ) -> int:
     """``ocl sweep``: load and validate, run (or only list the cases), report; return the exit
     status (the highest of the cases: 0 pass/none, 1 a check failed, 2 model, 3 solver)."""
-    sweep = load_sweep(file)
     if dry_run:
-        echo(f"{sweep.spec.name}: {len(sweep.cases)} cases (base {display_path(sweep.base)})")
-        for line in describe_cases(sweep):
-            echo(f"  {line}")
-        return 0
+        return _dry_run(file, echo)
+    sweep = load_sweep(file)
     result = run_sweep(sweep, output, jobs, executor, address, progress=not quiet)
     n_err = sum(1 for o in result.outcomes if o.status == "error")
     n_cached = sum(1 for o in result.outcomes if o.status == "cached")
     verdicts = [o.verdict for o in result.outcomes if o.status != "error"]
     echo(
         f"{sweep.spec.name}: {len(result.outcomes)} cases, {verdicts.count('pass')} pass, "
-        f"{verdicts.count('fail')} fail, {verdicts.count('none')} without checks, "
+        f"{verdicts.count('fail')} fail, {verdicts.count('untrustworthy')} untrustworthy, "
+        f"{verdicts.count('none')} without checks, "
         f"{n_err} failed to run, {n_cached} from cache ({result.elapsed_s:.1f} s)"
         f"  -> {result.folder}"
     )
@@ -1008,3 +1162,29 @@ def sweep_command(
             echo(f"  ERROR {o.id} (exit {o.exit_code}): {first}")
     echo(f"wrote {result.folder / 'summary.csv'} and index.html")
     return result.exit_code
+
+
+def _dry_run(file: Path, echo: Callable[..., Any]) -> int:
+    """``ocl sweep --dry-run``: the number of cases at once, then each case as it is validated
+    (a case's cache key takes milliseconds: a large sweep lists for minutes, from the start);
+    the problems of invalid cases at the end (exit status 2). A reader that stops reading
+    (``| head``) ends the listing (exit status 141, as a shell reports SIGPIPE)."""
+    plan = plan_sweep(file)
+    errors: list[str] = []
+    try:
+        echo(f"{plan.spec.name}: {plan.n_cases} cases (base {display_path(plan.base)})")
+        for case, problems in plan.iter_cases():
+            if case is not None:
+                echo(f"  {describe_case(case, plan.varied)}")
+            elif _add_problems(errors, problems):
+                break
+        sys.stdout.flush()
+    except BrokenPipeError:
+        # nobody reads any more: point stdout at /dev/null so that the exit does not fail
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+        return 141
+    if errors:
+        raise ScenarioError(errors)
+    return 0

@@ -82,10 +82,12 @@ def _check_path(text: str) -> str:
 
 
 def _check_distinct(values: list[Any]) -> list[Any]:
-    shown = [json.dumps(v, sort_keys=True) for v in values]
-    for i, s in enumerate(shown):
-        if s in shown[:i]:
+    seen: set[str] = set()  # a set: a list of 90,000 values is checked in linear time
+    for i, v in enumerate(values):
+        s = json.dumps(v, sort_keys=True)
+        if s in seen:
             raise ValueError(f"value {i + 1} ({s}) is given twice, expected distinct values")
+        seen.add(s)
     return values
 
 

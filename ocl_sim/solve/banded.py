@@ -24,10 +24,14 @@ from numpy.typing import NDArray
 from scipy.linalg import lapack
 from scipy.linalg.blas import daxpy
 
-__all__ = ["BandedCholesky", "ColumnCache", "WINDOW_TOLERANCE"]
+__all__ = ["BandedCholesky", "ColumnCache", "ColumnCacheFullError", "WINDOW_TOLERANCE"]
 
 #: Relative size of the solution at the window edges below which a column is accepted.
 WINDOW_TOLERANCE = 1e-17
+
+
+class ColumnCacheFullError(RuntimeError):
+    """More columns are needed in one step than the column cache has slots."""
 
 
 class BandedCholesky:
@@ -179,7 +183,9 @@ class ColumnCache:
         else:
             s = int(np.argmin(self.used))
             if self.used[s] == self.clock:
-                raise RuntimeError("column cache too small for the columns of one time step")
+                raise ColumnCacheFullError(
+                    "column cache too small for the columns of one time step"
+                )
             del self.slot_of[int(self.owner[s])]
         lo, hi, x = self.factor.column(d, self.half_width)
         if hi - lo > self.width:

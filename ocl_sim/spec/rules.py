@@ -1,8 +1,10 @@
 """Cross-field rules of the scenario language, beyond what each field's type can say.
 
 Each rule returns ``(location, message)`` pairs so that errors point at the offending field.
-The rules check consistency only (references exist, positions lie inside spans, spans add up);
-they compute nothing that the model needs.
+The rules here check consistency (references exist, positions lie inside spans, spans add up);
+they compute nothing that the model needs. A consistent scenario is then checked for physical
+plausibility (:mod:`ocl_sim.plausibility`: speed, time step, forces, memory), with the same
+located messages.
 """
 
 from collections.abc import Iterator
@@ -84,7 +86,19 @@ def _table_needs(cat: CatenarySpec, table: DropperTableSpec, loc: Loc, name: str
 
 
 def catenary_problems(cat: CatenarySpec, base: Loc = ("catenary",)) -> Iterator[Problem]:
-    """Check the catenary's internal consistency."""
+    """Check the catenary's internal consistency.
+
+    Degenerate layouts are located errors too: no tension length at all, and an intermediate
+    support whose messenger is not above its contact wire (a system height of zero or less:
+    the wires would cross there, 7.2 "encumbrance at the supports"; at the anchors, the first
+    and last support, both wires may end at one point).
+    """
+    if cat.uniform is None and not cat.tension_lengths:
+        yield (
+            (*base, "tension_lengths"),
+            "no tension length, expected at least one (or a uniform layout)",
+        )
+        return
     if cat.uniform is not None:
         u = cat.uniform
         loc = (*base, "uniform", "droppers")
@@ -115,6 +129,13 @@ def catenary_problems(cat: CatenarySpec, base: Loc = ("catenary",)) -> Iterator[
         for s in range(1, len(tl.supports)):
             if tl.supports[s].x_m <= tl.supports[s - 1].x_m:
                 yield ((*tloc, "supports", s, "x_m"), "support chainages must increase strictly")
+        for s, sup in enumerate(tl.supports[1:-1], start=1):  # anchors may join the wires
+            if sup.mw_height_m <= sup.cw_height_m:
+                yield (
+                    (*tloc, "supports", s, "mw_height_m"),
+                    f"messenger height {sup.mw_height_m:g} m is not above the contact-wire "
+                    f"height {sup.cw_height_m:g} m, expected a positive system height",
+                )
         for s, span in enumerate(tl.spans):
             sloc = (*tloc, "spans", s)
             if s + 1 < len(tl.supports):
@@ -160,9 +181,16 @@ def line_extent_m(cat: CatenarySpec) -> tuple[float, float]:
 
 
 def scenario_problems(sc: Scenario) -> list[Problem]:
-    """Every cross-field problem of a scenario, in document order."""
+    """Every cross-field problem of a scenario, in document order.
+
+    Once the scenario is consistent, the physical plausibility rules of
+    :func:`ocl_sim.plausibility.plausibility_problems` (speed against the wave speed, time step
+    against the frequency range, filter and speed, contact forces, memory) are checked too.
+    """
     problems = list(catenary_problems(sc.catenary))
     cat = sc.catenary
+    if cat.uniform is None and not cat.tension_lengths:
+        return problems  # no line: nothing below can be checked
     lo, hi = line_extent_m(cat)
     for i, p in enumerate(sc.operation.train):
         if p.pantograph not in sc.pantographs:
@@ -267,4 +295,8 @@ def scenario_problems(sc: Scenario) -> list[Problem]:
                 )
     if sc.solver.integrator != "hht" and sc.solver.hht_alpha != 0.0:
         problems.append((("solver", "hht_alpha"), "hht_alpha is only used with integrator: hht"))
+    if not problems:
+        from ocl_sim.plausibility import plausibility_problems  # imports this module
+
+        problems += plausibility_problems(sc)
     return problems

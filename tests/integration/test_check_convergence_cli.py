@@ -15,7 +15,14 @@ from ocl_sim.scenario_io import load_scenario
 runner = CliRunner()
 
 #: The run's own files, which the convergence reruns must leave as they are.
-RUN_FILES = ("scenario.resolved.yaml", "summary.json", "timeseries.h5", "report.txt", "report.html")
+RUN_FILES = (
+    "scenario.resolved.yaml",
+    "summary.json",
+    "timeseries.h5",
+    "report.txt",
+    "report.html",
+    "manifest.json",
+)
 
 
 @pytest.fixture

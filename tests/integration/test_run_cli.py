@@ -1,7 +1,9 @@
 """`ocl run`: the results folder contract (docs/results.md) and the exit statuses."""
 
 import math
+import os
 import shutil
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -101,3 +103,46 @@ def test_progress_bar_only_after_a_second():
     silent(0.5)
     silent.close()
     assert quiet.getvalue() == ""
+
+
+def _die_inside_atomic_folder(final: str) -> None:
+    import signal
+
+    from ocl_sim.atomic import atomic_folder
+
+    with atomic_folder(Path(final)) as work:
+        (work / "summary.json").write_text("{}")
+        os.kill(os.getpid(), signal.SIGKILL)
+
+
+def test_the_next_run_removes_what_killed_runs_left_and_results_get_the_umasks_mode(
+    tmp_path, short_scenario_factory
+):
+    import multiprocessing
+
+    from ocl_sim.atomic import host_tag
+
+    out = tmp_path / "out"
+    out.mkdir()
+    killed = multiprocessing.get_context("fork").Process(
+        target=_die_inside_atomic_folder, args=(str(out / "short_id1"),)
+    )
+    killed.start()
+    killed.join(30)
+    (left,) = out.iterdir()  # what a kill while writing leaves
+    live = out / f".tmp-other-{host_tag()}.{os.getpid()}.0123abcd"  # a writer still at work
+    live.mkdir()
+    scenario = tmp_path / "short.yaml"
+    scenario.write_text(short_scenario_factory("short_id1"), encoding="utf-8")
+    old = os.umask(0o022)
+    try:
+        result = runner.invoke(app, ["run", str(scenario), "-o", str(out), "-q"])
+    finally:
+        os.umask(old)
+    assert result.exit_code in (0, 1), result.output
+    assert not left.exists()
+    assert live.is_dir()
+    assert sorted(p.name for p in out.iterdir()) == sorted(["short_id1", live.name])
+    folder = out / "short_id1"
+    assert (folder.stat().st_mode & 0o777) == 0o755  # not mkdtemp's 0700
+    assert all((p.stat().st_mode & 0o777) == 0o644 for p in folder.iterdir())

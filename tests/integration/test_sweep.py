@@ -7,6 +7,7 @@ the same numbers; the cached rerun takes a fraction of the first; a sweep killed
 mid-way resumes to a complete summary.
 """
 
+import contextlib
 import csv
 import json
 import os
@@ -89,17 +90,19 @@ def test_local_pool_and_dask_give_the_same_numbers_and_the_rerun_is_cached(tmp_p
         tmp_path, "    operation.speed_kmh: [250, 300]\n    analysis.section.n_spans: [1]\n"
     )
     local, dask = tmp_path / "local", tmp_path / "dask"
-    t0 = time.perf_counter()
     first = runner.invoke(app, ["sweep", str(path), "-o", str(local), "--jobs", "2"])
-    t_first = time.perf_counter() - t0
     assert first.exit_code == 0, first.output
-    t0 = time.perf_counter()
+    written = {
+        p: (p.stat().st_ino, p.stat().st_mtime_ns) for p in (local / "tiny").rglob("summary.json")
+    }
+    assert len(written) == 2
     cached = runner.invoke(app, ["sweep", str(path), "-o", str(local), "--jobs", "2"])
-    t_cached = time.perf_counter() - t0
     assert cached.exit_code == 0, cached.output
     assert "2 already complete, 0 to run" in cached.output
-    assert t_cached < 0.5 * t_first, (t_first, t_cached)
-    print(f"first run {t_first:.1f} s, cached rerun {t_cached:.1f} s")
+    # cached: no case was run again (its results are the same files, not rewritten ones);
+    # speed is measured in benchmarks, not asserted in tests
+    for p, stamp in written.items():
+        assert (p.stat().st_ino, p.stat().st_mtime_ns) == stamp, p
     result = runner.invoke(
         app, ["sweep", str(path), "-o", str(dask), "--jobs", "2", "--executor", "dask"]
     )
@@ -209,3 +212,75 @@ def test_dask_scheduler_address(tmp_path):
     assert f"dask at {address}" in result.output
     (case,) = load_sweep(path).cases
     assert complete_result(out / "tiny" / case.id, case.key)
+
+
+def _children(pid: int) -> set[int]:
+    """Every living descendant of ``pid`` (from /proc: no psutil needed)."""
+    parents: dict[int, int] = {}
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+            except (OSError, IndexError):
+                continue
+            if fields[0] not in ("Z", "X"):
+                parents[int(entry.name)] = int(fields[1])
+    found, todo = set(), [pid]
+    while todo:
+        here = todo.pop()
+        for child, parent in parents.items():
+            if parent == here and child not in found:
+                found.add(child)
+                todo.append(child)
+    return found
+
+
+def _running(pid: int) -> bool:
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except (OSError, IndexError):
+        return False
+    return state not in ("Z", "X")  # a zombie waits to be reaped by its new parent
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc (Linux)")
+def test_killing_the_main_process_of_a_sweep_leaves_no_worker(tmp_path):
+    """Issue 13, item 7: SIGKILL of `ocl sweep --jobs 2` alone (not its process group)."""
+    path = write_sweep(
+        tmp_path,
+        "    operation.speed_kmh: [230, 250, 270, 290, 310, 330]\n"
+        "    analysis.section.n_spans: [1]\n",
+    )
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "ocl_sim.cli", "sweep", str(path), "-o", str(out), "-j", "2", "-q"]
+    proc = subprocess.Popen(
+        cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
+    )
+    try:
+        deadline = time.monotonic() + 240
+        workers: set[int] = set()
+        while time.monotonic() < deadline and proc.poll() is None:
+            family = _children(proc.pid)
+            workers = {
+                p for p in family if b"spawn_main" in Path(f"/proc/{p}/cmdline").read_bytes()
+            }
+            if len(workers) == 2:
+                break
+            time.sleep(0.1)
+        assert len(workers) == 2 and proc.poll() is None, "no two pool workers to orphan"
+        time.sleep(3.0)  # into their first cases
+        family = _children(proc.pid)  # the workers and multiprocessing's resource tracker
+        assert workers <= family
+        os.kill(proc.pid, signal.SIGKILL)
+        proc.wait(timeout=30)
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < 20 and any(map(_running, family)):
+            time.sleep(0.05)
+        left = sorted(p for p in family if _running(p))
+        assert not left, f"processes {left} outlived the sweep's main process"
+        print(f"all {len(family)} processes of the sweep ended {time.monotonic() - t0:.2f} s after")
+        assert not any(p.name == "sweep.json" for p in (out / "tiny").iterdir())
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGKILL)

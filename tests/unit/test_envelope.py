@@ -2,6 +2,7 @@
 
 import json
 import math
+from pathlib import Path
 
 import pytest
 from typer.testing import CliRunner
@@ -115,7 +116,7 @@ def _certificate(**extra):
     }
 
 
-def test_validated_folder_of_runs_and_certificate(tmp_path):
+def test_validated_folder_of_runs_and_certificate(tmp_path, monkeypatch):
     # a certificate: only passed line tests are validated cases
     (tmp_path / "certificate.json").write_text(json.dumps(_certificate()))
     domains, notes = validated_domains(tmp_path)
@@ -131,6 +132,22 @@ def test_validated_folder_of_runs_and_certificate(tmp_path):
     )
     b1 = load_scenario(scenarios_dir() / "annexB1.yaml").scenario
     (runs / "annexB1" / "scenario.resolved.yaml").write_text(resolved_yaml(b1))
+    # hand-made files are no run folder: only one whose files match its manifest.json counts
+    domains, notes = validated_domains(runs)
+    assert domains == [] and any(
+        n.startswith("annexB1: not validated: ") and "not a run folder" in n for n in notes
+    )
+    # what follows the verification (tested in tests/unit/test_results_integrity.py): the
+    # verdict, the target and the scenario of a verified folder
+    import types
+
+    import ocl_sim.results
+
+    def verified(folder, series=True):
+        summary = json.loads((Path(folder) / "summary.json").read_text(encoding="utf-8"))
+        return types.SimpleNamespace(summary=summary)
+
+    monkeypatch.setattr(ocl_sim.results, "read_run_folder", verified)
     domains, notes = validated_domains(runs)
     assert domains == [] and "annexB1: not validated: 1 of 6 checks fail" in notes
     (runs / "annexB1" / "summary.json").write_text(json.dumps({"verdict": "pass"}))

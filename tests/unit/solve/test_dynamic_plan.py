@@ -288,7 +288,7 @@ def test_ocl_run_prints_both_counts_when_they_differ(id1, monkeypatch, tmp_path)
         "verdict": pl.verdict(checks),
         "run": {"advisories": []},
     }
-    fake = SimpleNamespace(summary=summary, folder=tmp_path / sc.name)
+    fake = SimpleNamespace(summary=summary, folder=tmp_path / sc.name, exit_code=0)
     monkeypatch.setattr(pl, "run_scenario", lambda *a, **k: fake)
     r = CliRunner().invoke(app, ["run", "-q", str(SCENARIOS / "annexA_id1.yaml")])
     assert r.exit_code == 0, r.output

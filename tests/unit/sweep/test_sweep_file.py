@@ -237,7 +237,9 @@ def test_shipped_sweeps_validate_and_expand():
     assert min(speeds) == 200 and max(speeds) == 340
 
 
-def test_complete_result_needs_every_file_and_the_key(tmp_path):
+def test_complete_result_needs_every_file_and_a_verified_folder(tmp_path):
+    """A cached case must be a real run folder: every file, and a manifest.json they match
+    (issue 13); hand-made files are not a result (a real one: tests/integration/test_sweep.py)."""
     body = "sweep:\n  name: s\n  base: BASE\n  grid: {operation.speed_kmh: [250]}\n"
     case = load_sweep(_write(tmp_path, body)).cases[0]
     folder = tmp_path / "case"
@@ -252,7 +254,6 @@ def test_complete_result_needs_every_file_and_the_key(tmp_path):
     (folder / "summary.json").write_text(
         f'{{"ocl_sim_version": "{__version__}"}}', encoding="utf-8"
     )
-    assert complete_result(folder, case.key)
-    assert not complete_result(folder, cache_key(case.resolved + "#", __version__))
+    assert not complete_result(folder, case.key)  # every file, but no manifest.json: run again
     (folder / "summary.json").write_text("{", encoding="utf-8")
     assert not complete_result(folder, case.key)
