@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from ocl_sim.atomic import check_output_folder, clean_stale, write_text_atomic
+from ocl_sim.envelope import SPEED_ALLOWANCE_WAVE_FRACTION
 from ocl_sim.errors import ScenarioError
 from ocl_sim.paths import scenarios_dir
 from ocl_sim.workers import die_with_parent
@@ -63,8 +64,6 @@ CERTIFICATE_KEYS = (
     "date",
     "machine",
 )
-#: Clause 10.3.4: the speed may rise by this share of the contact wire's wave speed.
-SPEED_ALLOWANCE_WAVE_FRACTION = 0.05
 
 #: The steps of Figure 1 (clause 5.1), in order.
 STAGES = {

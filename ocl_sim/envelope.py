@@ -33,6 +33,8 @@ from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
+from ocl_sim.standards.tables import speed_allowance_wave_fraction
+
 __all__ = [
     "DEFAULT_CERTIFICATE_DIR",
     "HOW_TO_VALIDATE",
@@ -46,7 +48,7 @@ __all__ = [
 ]
 
 #: Clause 10.3.4: the speed may rise by this share of the contact wire's wave speed.
-SPEED_ALLOWANCE_WAVE_FRACTION = 0.05
+SPEED_ALLOWANCE_WAVE_FRACTION = speed_allowance_wave_fraction()
 #: The shipped line tests (clause 10.2, Annex B) of the validation suite (``ocl certify``); they
 #: validate only through results that pass.
 SHIPPED_LINE_TESTS = ("annexB1", "annexB2")

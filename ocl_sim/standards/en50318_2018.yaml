@@ -98,6 +98,15 @@ analysis:
     value: [0.0005, 0.002]           # NOTE: "between 0,05 % and 0,2 %"
     notes: ["Informative NOTE in 7.2: typical damping rates of OCLs (ratio to critical)."]
 
+limits_of_validation:
+  speed_allowance_wave_fraction:
+    clause: "10.3.4"
+    value: 0.05                      # "validation speed increased by 5 % of the wave propagation
+                                     # velocity of the contact wire of the validated model"
+    notes:
+      - "NOTE 1 of 10.3.4: an empirically determined value based on the experience of
+        European railways. The wave speed is that of IEC 60913:2024, 5.2.4 (sqrt(T/m'))."
+
 rayleigh_damping:
   clause: "A.2.1"
   equation: "A.1"                    # C_s = alpha M + beta K (contact and messenger wire terms)

@@ -56,6 +56,7 @@ __all__ = [
     "reference_combinations",
     "reference_ranges",
     "reference_ranges_header",
+    "speed_allowance_wave_fraction",
     "static_reference",
     "static_reference_tables",
     "static_tolerances",
@@ -279,6 +280,18 @@ def analysis_settings() -> AnalysisSettings:
         filter_min_order=int(d["filter_min_order"]["value"]),
         typical_ocl_damping_ratio=_pair(d["typical_ocl_damping_ratio"]["value"]),
     )
+
+
+def speed_allowance_wave_fraction() -> float:
+    """Share of the contact wire's wave speed by which the speed may exceed the validation
+    speed (10.3.4: "the validation speed increased by 5 % of the wave propagation velocity").
+
+    Returns
+    -------
+    float
+        0.05 [-].
+    """
+    return float(_en50318()["limits_of_validation"]["speed_allowance_wave_fraction"]["value"])
 
 
 @dataclass(frozen=True)

@@ -950,7 +950,7 @@ def _digest(name: str) -> str:
 # source text above passed. It changes with any digit; after an intended edit, run the source
 # comparison (seed texts present) and then update the digest.
 PINNED_DIGESTS = {
-    t.EN50318_FILE: "7e4c4a00825e311d",
+    t.EN50318_FILE: "b5c8abb4bf01b57a",
     t.EN50367_FILE: "3b0228fecfd1d78e",
 }
 
@@ -960,3 +960,9 @@ def test_transcribed_numbers_pinned(name):
     assert _digest(name) == PINNED_DIGESTS[name], (
         f"numbers in {name} changed: re-check against the source text, then update the digest"
     )
+
+
+def test_speed_allowance_of_10_3_4_is_the_source_text():
+    assert t.speed_allowance_wave_fraction() == 0.05
+    text = "\n".join(_seed(_EN50318_TEXT))
+    assert "validation speed increased by 5 % of the wave propagation velocity" in text
