@@ -94,14 +94,21 @@ def _make_temp_dir(final: Path) -> Path:
         return work
 
 
-def _lock(folder: Path) -> int | None:
-    """Hold an exclusive ``flock`` on ``folder`` (a file descriptor), or None where the file
-    system has no ``flock`` (then the pid in the name alone says whether the writer lives)."""
+def _folder_fd(folder: Path) -> int | None:
+    """A read-only descriptor of ``folder`` to ``flock``, or None (no ``flock``, or gone)."""
     if fcntl is None:  # pragma: no cover
         return None
     try:
-        fd = os.open(folder, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
+        return os.open(folder, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
     except OSError:
+        return None
+
+
+def _lock(folder: Path) -> int | None:
+    """Hold an exclusive ``flock`` on ``folder`` (a file descriptor), or None where the file
+    system has no ``flock`` (then the pid in the name alone says whether the writer lives)."""
+    fd = _folder_fd(folder)
+    if fd is None:
         return None
     try:
         fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
@@ -113,11 +120,8 @@ def _lock(folder: Path) -> int | None:
 
 def _locked_by_someone(folder: Path) -> bool | None:
     """Whether another process holds the ``flock`` of ``folder`` (None: cannot tell)."""
-    if fcntl is None:  # pragma: no cover
-        return None
-    try:
-        fd = os.open(folder, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
-    except OSError:
+    fd = _folder_fd(folder)
+    if fd is None:
         return None
     try:
         fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)

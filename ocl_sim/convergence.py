@@ -19,6 +19,7 @@ from typing import Any
 
 from ocl_sim.atomic import write_text_atomic
 from ocl_sim.errors import OclError
+from ocl_sim.pipeline import TEXT_FIGURES
 from ocl_sim.spec.scenario import Scenario
 
 __all__ = [
@@ -33,17 +34,20 @@ __all__ = [
 
 #: The clause-9 values compared (summary key, label): 9.2 (mean, σ, σ in the bands, extremes),
 #: 9.3 (contact-point range, uplift at the support), 9.4 (contact loss).
-CONVERGENCE_KEYS: tuple[tuple[str, str], ...] = (
-    ("mean_N", "F_m [N]"),
-    ("std_N", "sigma [N]"),
-    ("std_0_5_N", "sigma 0-5 Hz [N]"),
-    ("std_5_20_N", "sigma 5-20 Hz [N]"),
-    ("std_0_20_N", "sigma 0-20 Hz [N]"),
-    ("max_N", "max [N]"),
-    ("min_N", "min [N]"),
-    ("contact_point_range_mm", "contact point range [mm]"),
-    ("max_uplift_support_mm", "max uplift support [mm]"),
-    ("contact_loss_pct", "contact loss [%]"),
+CONVERGENCE_KEYS: tuple[tuple[str, str], ...] = tuple(
+    (key, dict(TEXT_FIGURES)[key])
+    for key in (
+        "mean_N",
+        "std_N",
+        "std_0_5_N",
+        "std_5_20_N",
+        "std_0_20_N",
+        "max_N",
+        "min_N",
+        "contact_point_range_mm",
+        "max_uplift_support_mm",
+        "contact_loss_pct",
+    )
 )
 
 #: name → (short label, solver setting halved).

@@ -1143,6 +1143,26 @@ def build_summary(
     }
 
 
+#: The clause-9 outputs of ``report.txt``, in order (summary key, label); ``convergence.py``
+#: takes its labels from here.
+TEXT_FIGURES: tuple[tuple[str, str], ...] = (
+    ("mean_N", "F_m [N]"),
+    ("std_N", "sigma [N]"),
+    ("std_0_5_N", "sigma 0-5 Hz [N]"),
+    ("std_5_20_N", "sigma 5-20 Hz [N]"),
+    ("std_0_20_N", "sigma 0-20 Hz [N]"),
+    ("max_N", "max [N]"),
+    ("min_N", "min [N]"),
+    ("stat_max_N", "F_m+3sigma [N]"),
+    ("stat_min_N", "F_m-3sigma [N]"),
+    ("skewness", "skewness"),
+    ("excess_kurtosis", "excess kurtosis"),
+    ("contact_loss_pct", "contact loss [%]"),
+    ("contact_point_range_mm", "contact point range [mm]"),
+    ("max_uplift_support_mm", "max uplift support [mm]"),
+)
+
+
 def report_text(summary: dict[str, Any]) -> str:
     """A plain-text table of the results and checks (the HTML report has its own issue)."""
     lines = [
@@ -1153,23 +1173,7 @@ def report_text(summary: dict[str, Any]) -> str:
         f"{'quantity':<24}"
         + "".join(f"{'pantograph ' + str(p['index']):>16}" for p in summary["pantographs"]),
     ]
-    keys = [
-        ("mean_N", "F_m [N]"),
-        ("std_N", "sigma [N]"),
-        ("std_0_5_N", "sigma 0-5 Hz [N]"),
-        ("std_5_20_N", "sigma 5-20 Hz [N]"),
-        ("std_0_20_N", "sigma 0-20 Hz [N]"),
-        ("max_N", "max [N]"),
-        ("min_N", "min [N]"),
-        ("stat_max_N", "F_m+3sigma [N]"),
-        ("stat_min_N", "F_m-3sigma [N]"),
-        ("skewness", "skewness"),
-        ("excess_kurtosis", "excess kurtosis"),
-        ("contact_loss_pct", "contact loss [%]"),
-        ("contact_point_range_mm", "contact point range [mm]"),
-        ("max_uplift_support_mm", "max uplift support [mm]"),
-    ]
-    for k, label in keys:
+    for k, label in TEXT_FIGURES:
         lines.append(f"{label:<24}" + "".join(f"{p[k]:>16.2f}" for p in summary["pantographs"]))
     if summary["checks"]:
         lines += [
