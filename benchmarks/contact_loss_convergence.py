@@ -12,8 +12,8 @@ Issue 12, item 3b (docs/validation.md, 2.2a)::
     python benchmarks/contact_loss_convergence.py table /tmp/closs --compact
 
 ``run``: the scenario with the shipped defaults, the uplift corrected for the mean force as
-``ocl run`` does (:data:`~ocl_sim.pipeline.MEAN_FORCE_TOLERANCE_N`, at most
-:data:`~ocl_sim.pipeline.MAX_MEAN_FORCE_PASSES` passes), then each variant of
+``ocl run`` does (:data:`~ocl_sim.run.pipeline.MEAN_FORCE_TOLERANCE_N`, at most
+:data:`~ocl_sim.run.pipeline.MAX_MEAN_FORCE_PASSES` passes), then each variant of
 :data:`DEFAULT_VARIANTS` (or those of ``--variants``, any of :data:`VARIANTS`) with the *same*
 corrected uplift forces — one pass, no correction, so that only the time step or the contact
 stiffness changes. Each run writes ``OUT/<scenario>__<variant>.json``; an existing base file's
@@ -106,7 +106,7 @@ def _changed(scenario: Any, change: dict[str, float]) -> Any:
 
 
 def _one_pass(prep: Any, scenario: Any, forces: list[float]) -> tuple[list[dict], Any, float]:
-    from ocl_sim.pipeline import postprocess, simulate_scenario
+    from ocl_sim.run.pipeline import postprocess, simulate_scenario
 
     t0 = time.perf_counter()
     sim = simulate_scenario(prep, forces)
@@ -156,13 +156,13 @@ def _pantograph_record(
 def cmd_run(args: argparse.Namespace) -> int:
     """Run the base case and the variants of one scenario (``run`` command)."""
     from ocl_sim.errors import ModelError, SolverError
-    from ocl_sim.pipeline import (
+    from ocl_sim.run.pipeline import (
         MAX_MEAN_FORCE_PASSES,
         MEAN_FORCE_TOLERANCE_N,
         prepare,
         target_mean_forces_N,
     )
-    from ocl_sim.scenario_io import load_scenario
+    from ocl_sim.spec.files import load_scenario
 
     sc = load_scenario(args.scenario).scenario
     out = Path(args.out)

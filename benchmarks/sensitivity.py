@@ -8,7 +8,7 @@ at most 3 passes), then each variant of :data:`VARIANTS` that applies to it — 
 setting changed, nothing else — started from the baseline's corrected uplift; a variant gets
 one further corrected pass only if its mean force then misses the target by more than
 :data:`REPASS_N`. Each run writes ``OUT/<scenario>__<variant>.json`` with every check of
-:func:`ocl_sim.pipeline.assess` (Tables A.6–A.8, or B.40/B.47 with Table 2).
+:func:`ocl_sim.run.pipeline.assess` (Tables A.6–A.8, or B.40/B.47 with Table 2).
 
 ``table``: for every quantity, the baseline value and each variant's change, and the number of
 checks passed. ``cases``: per case the baseline (or ``--variant``) against its ranges.
@@ -50,7 +50,7 @@ REPASS_N = 0.5
 
 
 def _run_one(scenario, forces, max_passes, repass_n):
-    from ocl_sim.pipeline import (
+    from ocl_sim.run.pipeline import (
         assess,
         postprocess,
         prepare,
@@ -85,7 +85,7 @@ def _changed(sc, change: dict):
 
 
 def cmd_run(args) -> int:
-    from ocl_sim.scenario_io import load_scenario
+    from ocl_sim.spec.files import load_scenario
 
     sc = load_scenario(args.scenario).scenario
     out = Path(args.out)

@@ -58,7 +58,7 @@ def validate(
 
     Folders are searched for *.yaml files; a component names its kind in its schema comment.
     """
-    from ocl_sim.scenario_io import validate_file
+    from ocl_sim.spec.files import validate_file
 
     files = _yaml_files(paths)
     if not files:
@@ -83,7 +83,7 @@ def show(
     scenario: Annotated[Path, typer.Argument(help="Scenario file.")],
 ) -> None:
     """Print the fully resolved scenario (includes merged, defaults filled) as YAML."""
-    from ocl_sim.scenario_io import load_scenario, resolved_yaml
+    from ocl_sim.spec.files import load_scenario, resolved_yaml
 
     try:
         loaded = load_scenario(scenario)
@@ -99,7 +99,7 @@ def schema(
     ] = Path("schemas"),
 ) -> None:
     """Write the JSON Schemas of scenario and component files (for editors and checks)."""
-    from ocl_sim.schema_export import write_schemas
+    from ocl_sim.spec.schema_export import write_schemas
 
     for path in write_schemas(output):
         typer.echo(f"wrote {path}")
@@ -132,8 +132,8 @@ def compile_(
     a warning when v > 0.7·c.
     """
     from ocl_sim.model.compile import compile_model
-    from ocl_sim.model_summary import model_summary
-    from ocl_sim.scenario_io import load_scenario
+    from ocl_sim.model.summary import model_summary
+    from ocl_sim.spec.files import load_scenario
 
     try:
         loaded = load_scenario(scenario)
@@ -157,10 +157,10 @@ def static(
     Writes OUTPUT/<scenario name>/static.json and static.html; exit status 0 when every check
     passes, 1 when one fails.
     """
-    from ocl_sim.atomic import check_output_folder
-    from ocl_sim.scenario_io import load_scenario
-    from ocl_sim.static_check import run_static_check
-    from ocl_sim.static_report import static_table_text, write_static_results
+    from ocl_sim.assess.static_check import run_static_check
+    from ocl_sim.report.static import static_table_text, write_static_results
+    from ocl_sim.results.atomic import check_output_folder
+    from ocl_sim.spec.files import load_scenario
 
     try:
         loaded = load_scenario(scenario)
@@ -216,8 +216,14 @@ def run(
     the run's uplift, printed as a table and written to convergence.json; verdict and exit
     status stay those of the run (docs/results.md).
     """
-    from ocl_sim.pipeline import check_counts, run_scenario, shown_decimals, verdict, with_strict
-    from ocl_sim.scenario_io import load_scenario
+    from ocl_sim.run.pipeline import (
+        check_counts,
+        run_scenario,
+        shown_decimals,
+        verdict,
+        with_strict,
+    )
+    from ocl_sim.spec.files import load_scenario
 
     if jobs is not None or executor != "local" or address or any(p.is_dir() for p in scenarios):
         if check_convergence:
@@ -229,15 +235,15 @@ def run(
             raise typer.Exit(2)
         # batch mode (docs/sweeps.md): folders searched for scenarios, run in parallel, a
         # failing scenario does not stop the others; exit status: the highest of the runs
-        from ocl_sim.sweep import batch_command
+        from ocl_sim.batch.sweep import batch_command
 
         try:
             code = batch_command(scenarios, output, jobs, executor, address, quiet, typer.echo)
         except OclError as exc:
             _fail(exc)
         raise typer.Exit(code)
-    from ocl_sim.atomic import check_output_folder, clean_stale
-    from ocl_sim.sweep import check_distinct_names
+    from ocl_sim.batch.sweep import check_distinct_names
+    from ocl_sim.results.atomic import check_output_folder, clean_stale
 
     loaded = []
     for path in scenarios:
@@ -296,8 +302,12 @@ def run(
 
 
 def _check_convergence(item, result, quiet: bool) -> None:
-    """``ocl run --check-convergence``: reruns at Δt/2 and Δl/2 (ocl_sim.convergence)."""
-    from ocl_sim.convergence import check_convergence, convergence_table_text, write_convergence
+    """``ocl run --check-convergence``: reruns at Δt/2 and Δl/2 (ocl_sim.batch.convergence)."""
+    from ocl_sim.batch.convergence import (
+        check_convergence,
+        convergence_table_text,
+        write_convergence,
+    )
 
     conv = check_convergence(
         item.scenario, result.summary["pantographs"], result.forces_N, progress=not quiet
@@ -318,7 +328,7 @@ def report(
     written. Exit status 0, or 2 for a folder that is not a complete, unchanged run folder
     (one line per problem; nothing is written).
     """
-    from ocl_sim.rerender import rerender_report, verify_run_folder
+    from ocl_sim.report.rerender import rerender_report, verify_run_folder
 
     refused = []
     for run_dir in run_dirs:
@@ -369,7 +379,7 @@ def sweep(
     an interrupted sweep resumes. Exit status: 2 for a bad sweep file or case, else the highest
     of the cases (0 pass or no checks, 1 a check failed, 2 model error, 3 solver failure).
     """
-    from ocl_sim.sweep import sweep_command
+    from ocl_sim.batch.sweep import sweep_command
 
     try:
         code = sweep_command(file, output, jobs, executor, address, quiet, dry_run, typer.echo)
@@ -399,7 +409,7 @@ def certify(
     one results folder per case; exit status 0 only when every case passes, 1 otherwise, 2 for
     bad input.
     """
-    from ocl_sim.certify import write_certificate
+    from ocl_sim.batch.certify import write_certificate
 
     try:
         cert = write_certificate(scenarios or None, output, jobs=jobs, echo=typer.echo)
@@ -437,13 +447,13 @@ def envelope(
     pantograph configuration, one vs several pantographs and the frequency range, and says why
     not where not. Exit status 0 within, 1 outside (also when nothing is validated), 2 bad input.
     """
-    from ocl_sim.envelope import (
+    from ocl_sim.assess.envelope import (
         HOW_TO_VALIDATE,
         assess_envelope,
         scenario_facts,
         validated_domains,
     )
-    from ocl_sim.scenario_io import load_scenario
+    from ocl_sim.spec.files import load_scenario
 
     try:
         facts = scenario_facts(load_scenario(scenario).scenario)

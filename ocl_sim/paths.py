@@ -9,6 +9,17 @@ from pathlib import Path
 _PACKAGE_DIR = Path(__file__).resolve().parent
 
 
+def checkout_root() -> Path:
+    """Return the folder above the package: the repository root in a checkout.
+
+    Returns
+    -------
+    Path
+        The parent folder of ``ocl_sim/`` (a checkout's root, or ``site-packages`` when installed).
+    """
+    return _PACKAGE_DIR.parent
+
+
 def data_dir(name: str) -> Path:
     """Return the folder ``name`` (``scenarios``, ``schemas`` or ``templates``).
 

@@ -64,7 +64,7 @@ from ocl_sim.model import elements
 from ocl_sim.model.elements import hermite_shape
 from ocl_sim.model.mesh import locate
 from ocl_sim.model.model import Model
-from ocl_sim.results import TimeSeries
+from ocl_sim.results.files import TimeSeries
 from ocl_sim.solve.banded import BandedCholesky, ColumnCache
 from ocl_sim.solve.chain import ChainElements
 from ocl_sim.solve.contact import ActiveSet, ContactTrack, contact_track, contact_wires
@@ -340,7 +340,7 @@ class Simulation:
     Attributes
     ----------
     series
-        Time histories (:class:`ocl_sim.results.TimeSeries`).
+        Time histories (:class:`ocl_sim.results.files.TimeSeries`).
     n_dof
         Unknowns of the line (free DOFs) plus pantograph DOFs.
     n_steps

@@ -15,7 +15,7 @@ from ocl_sim.spec.catenary import CatenarySpec
 from ocl_sim.spec.pantograph import PantographSpec
 from ocl_sim.spec.scenario import Scenario
 from ocl_sim.spec.solver import SolverSpec
-from ocl_sim.sweep_spec import SweepFile
+from ocl_sim.spec.sweep import SweepFile
 
 #: Root model of each kind of file, keyed by the stem of its schema file.
 KINDS: dict[str, type[BaseModel]] = {

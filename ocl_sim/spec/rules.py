@@ -3,7 +3,7 @@
 Each rule returns ``(location, message)`` pairs so that errors point at the offending field.
 The rules here check consistency (references exist, positions lie inside spans, spans add up);
 they compute nothing that the model needs. A consistent scenario is then checked for physical
-plausibility (:mod:`ocl_sim.plausibility`: speed, time step, forces, memory), with the same
+plausibility (:mod:`ocl_sim.assess.plausibility`: speed, time step, forces, memory), with the same
 located messages.
 """
 
@@ -184,7 +184,8 @@ def scenario_problems(sc: Scenario) -> list[Problem]:
     """Every cross-field problem of a scenario, in document order.
 
     Once the scenario is consistent, the physical plausibility rules of
-    :func:`ocl_sim.plausibility.plausibility_problems` (speed against the wave speed, time step
+    :func:`ocl_sim.assess.plausibility.plausibility_problems` (speed against the wave speed,
+    time step
     against the frequency range, filter and speed, contact forces, memory) are checked too.
     """
     problems = list(catenary_problems(sc.catenary))
@@ -296,7 +297,7 @@ def scenario_problems(sc: Scenario) -> list[Problem]:
     if sc.solver.integrator != "hht" and sc.solver.hht_alpha != 0.0:
         problems.append((("solver", "hht_alpha"), "hht_alpha is only used with integrator: hht"))
     if not problems:
-        from ocl_sim.plausibility import plausibility_problems  # imports this module
+        from ocl_sim.assess.plausibility import plausibility_problems  # imports this module
 
         problems += plausibility_problems(sc)
     return problems

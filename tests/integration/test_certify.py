@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from ocl_sim.certify import CERTIFICATE_KEYS
+from ocl_sim.batch.certify import CERTIFICATE_KEYS
 from ocl_sim.cli import app
 
 runner = CliRunner()

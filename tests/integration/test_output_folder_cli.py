@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from ocl_sim.atomic import output_folder_problem
 from ocl_sim.cli import app
+from ocl_sim.results.atomic import output_folder_problem
 
 runner = CliRunner()
 ROOT = Path(__file__).resolve().parents[2]

@@ -11,7 +11,7 @@ from typer.testing import CliRunner
 
 from ocl_sim.cli import app
 from ocl_sim.paths import scenarios_dir
-from ocl_sim.results import PANTOGRAPH_KEYS, SUMMARY_KEYS, read_summary, read_timeseries
+from ocl_sim.results.files import PANTOGRAPH_KEYS, SUMMARY_KEYS, read_summary, read_timeseries
 
 runner = CliRunner()
 
@@ -86,7 +86,7 @@ def test_annex_a_id1_writes_the_contract(tmp_path):
 def test_progress_bar_only_after_a_second():
     import io
 
-    from ocl_sim.pipeline import _Progress
+    from ocl_sim.run.pipeline import _Progress
 
     out = io.StringIO()
     bar = _Progress("case", True, stream=out)
@@ -108,7 +108,7 @@ def test_progress_bar_only_after_a_second():
 def _die_inside_atomic_folder(final: str) -> None:
     import signal
 
-    from ocl_sim.atomic import atomic_folder
+    from ocl_sim.results.atomic import atomic_folder
 
     with atomic_folder(Path(final)) as work:
         (work / "summary.json").write_text("{}")
@@ -120,7 +120,7 @@ def test_the_next_run_removes_what_killed_runs_left_and_results_get_the_umasks_m
 ):
     import multiprocessing
 
-    from ocl_sim.atomic import host_tag
+    from ocl_sim.results.atomic import host_tag
 
     out = tmp_path / "out"
     out.mkdir()

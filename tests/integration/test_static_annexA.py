@@ -6,9 +6,9 @@ from pathlib import Path
 
 import pytest
 
-from ocl_sim.scenario_io import load_scenario
+from ocl_sim.assess.static_check import run_static_check
+from ocl_sim.spec.files import load_scenario
 from ocl_sim.standards.tables import static_reference
-from ocl_sim.static_check import run_static_check
 
 SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
 CASES = {"annexA_id1": "A.2", "annexA_id3": "A.3", "annexA_id5": "A.4"}

@@ -20,8 +20,8 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
+from ocl_sim.batch.sweep import complete_result, load_sweep
 from ocl_sim.cli import app
-from ocl_sim.sweep import complete_result, load_sweep
 
 ROOT = Path(__file__).resolve().parents[2]
 BASE = ROOT / "scenarios" / "annexA_id1.yaml"

@@ -2,11 +2,11 @@
 
 `ocl certify` (the default suite: Annex A combinations 1–5, annexB1, annexB2 and the static
 checks) is run once, and every value it reports is compared with
-``tests/reference/validation.json`` (tolerances: ``ocl_sim/reference_results.py``); the pass
+``tests/reference/validation.json`` (tolerances: ``ocl_sim/batch/reference.py``); the pass
 counts must be the same exactly. A change that moves a result updates the reference file in
-the same commit (``python -m ocl_sim.reference_results pin CERT_DIR``) with a line in
+the same commit (``python -m ocl_sim.batch.reference pin CERT_DIR``) with a line in
 ``docs/validation.md`` saying what moved and why, and regenerates section 1
-(``python -m ocl_sim.reference_results docs``).
+(``python -m ocl_sim.batch.reference docs``).
 """
 
 from __future__ import annotations
@@ -17,14 +17,14 @@ import json
 import pytest
 from typer.testing import CliRunner
 
-from ocl_sim import reference_results as rr
+from ocl_sim.batch import reference as rr
 from ocl_sim.cli import app
 
 REFERENCE = json.loads(rr.reference_path().read_text(encoding="utf-8"))
 
 HOW_TO_UPDATE = (
     "\nIf the change is intended: `ocl certify -o DIR`, then "
-    "`python -m ocl_sim.reference_results pin DIR` and `... docs`, and say in "
+    "`python -m ocl_sim.batch.reference pin DIR` and `... docs`, and say in "
     "docs/validation.md what moved and why."
 )
 
@@ -70,7 +70,7 @@ def test_docs_section_1_is_generated_from_the_reference():
     text = rr.docs_path().read_text(encoding="utf-8")
     assert rr.replace_docs_section(text, rr.render_docs_section(REFERENCE)) == text, (
         "docs/validation.md section 1 differs from tests/reference/validation.json: run "
-        "`python -m ocl_sim.reference_results docs`"
+        "`python -m ocl_sim.batch.reference docs`"
     )
 
 

@@ -1,4 +1,4 @@
-"""Limits of validation, clause 10.3 (ocl_sim.envelope, ``ocl envelope``)."""
+"""Limits of validation, clause 10.3 (ocl_sim.assess.envelope, ``ocl envelope``)."""
 
 import json
 import math
@@ -7,16 +7,16 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from ocl_sim.cli import app
-from ocl_sim.envelope import (
+from ocl_sim.assess.envelope import (
     assess_envelope,
     domain_from_facts,
     scenario_facts,
     validated_domains,
     within_domain,
 )
+from ocl_sim.cli import app
 from ocl_sim.paths import scenarios_dir
-from ocl_sim.scenario_io import load_scenario, resolved_yaml
+from ocl_sim.spec.files import load_scenario, resolved_yaml
 
 
 def _facts(**kw):
@@ -141,13 +141,13 @@ def test_validated_folder_of_runs_and_certificate(tmp_path, monkeypatch):
     # verdict, the target and the scenario of a verified folder
     import types
 
-    import ocl_sim.results
+    import ocl_sim.results.files
 
     def verified(folder, series=True):
         summary = json.loads((Path(folder) / "summary.json").read_text(encoding="utf-8"))
         return types.SimpleNamespace(summary=summary)
 
-    monkeypatch.setattr(ocl_sim.results, "read_run_folder", verified)
+    monkeypatch.setattr(ocl_sim.results.files, "read_run_folder", verified)
     domains, notes = validated_domains(runs)
     assert domains == [] and "annexB1: not validated: 1 of 6 checks fail" in notes
     (runs / "annexB1" / "summary.json").write_text(json.dumps({"verdict": "pass"}))

@@ -9,7 +9,7 @@ import json
 import pytest
 
 from ocl_sim.errors import ScenarioError
-from ocl_sim.results import (
+from ocl_sim.results.files import (
     BOUND_FILES,
     MANIFEST_NAME,
     PANTOGRAPH_KEYS,

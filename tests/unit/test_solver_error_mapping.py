@@ -2,8 +2,8 @@
 
 import pytest
 
-from ocl_sim import pipeline
 from ocl_sim.errors import SolverError
+from ocl_sim.run import pipeline
 from ocl_sim.solve.banded import ColumnCacheFullError
 
 

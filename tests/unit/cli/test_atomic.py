@@ -2,7 +2,7 @@
 
 import pytest
 
-from ocl_sim.atomic import atomic_folder
+from ocl_sim.results.atomic import atomic_folder
 
 
 def test_success_moves_folder_into_place(tmp_path):

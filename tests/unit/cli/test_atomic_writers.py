@@ -1,5 +1,5 @@
 """Concurrent writers of one results folder, what killed writers leave, and file modes
-(issue 13, items 6 and 8; ocl_sim.atomic)."""
+(issue 13, items 6 and 8; ocl_sim.results.atomic)."""
 
 import multiprocessing
 import os
@@ -9,8 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from ocl_sim import atomic
-from ocl_sim.atomic import atomic_folder, clean_stale, stale_temporaries, write_text_atomic
+from ocl_sim.results import atomic
+from ocl_sim.results.atomic import atomic_folder, clean_stale, stale_temporaries, write_text_atomic
 
 FILES = ("scenario.resolved.yaml", "summary.json", "timeseries.h5", "report.txt")
 WRITERS, ROUNDS = 8, 25

@@ -8,9 +8,9 @@ import yaml
 from typer.testing import CliRunner
 
 from ocl_sim.cli import app
-from ocl_sim.scenario_io import load_scenario, resolved_yaml
-from ocl_sim.schema_export import schema_text
+from ocl_sim.spec.files import load_scenario, resolved_yaml
 from ocl_sim.spec.kinds import KINDS, schema_filename
+from ocl_sim.spec.schema_export import schema_text
 
 ROOT = Path(__file__).resolve().parents[3]
 runner = CliRunner()

@@ -1,5 +1,5 @@
 """Pool workers end when the process that made the pool is killed (issue 13, item 7;
-ocl_sim.workers.die_with_parent): a real ProcessPoolExecutor in a child process, the child
+ocl_sim.batch.workers.die_with_parent): a real ProcessPoolExecutor in a child process, the child
 killed with SIGKILL, its workers gone within seconds."""
 
 import os
@@ -18,7 +18,7 @@ import os
 import sys
 import time
 
-from ocl_sim.workers import die_with_parent
+from ocl_sim.batch.workers import die_with_parent
 
 
 def pid_after_a_while():

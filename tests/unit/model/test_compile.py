@@ -7,9 +7,9 @@ import pytest
 
 from ocl_sim.errors import ModelError
 from ocl_sim.model.compile import UNIFORM_TENSION_LENGTH, compile_model, dropper_rows
-from ocl_sim.scenario_io import load_scenario
 from ocl_sim.solve.equilibrium import solve_equilibrium
 from ocl_sim.spec.catenary import DropperTableSpec
+from ocl_sim.spec.files import load_scenario
 
 SCENARIOS = Path(__file__).resolve().parents[3] / "scenarios"
 

@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from ocl_sim.characteristics import (
+from ocl_sim.model.characteristics import (
     doppler_factor,
     reflection_coefficient,
     wave_characteristics,

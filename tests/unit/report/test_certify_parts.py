@@ -2,8 +2,8 @@
 
 import re
 
-from ocl_sim import certify
-from ocl_sim.report import machine_identity, tool_identity
+from ocl_sim.batch import certify
+from ocl_sim.report.run import machine_identity, tool_identity
 
 
 def _case(cid, kind, passed, speed=300.0, n=1, verdict=None):

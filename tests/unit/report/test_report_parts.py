@@ -2,8 +2,8 @@
 
 import numpy as np
 
-from ocl_sim import report
-from ocl_sim.scenario_io import load_scenario
+from ocl_sim.report import run as report
+from ocl_sim.spec.files import load_scenario
 
 
 def test_amplitude_spectrum_of_a_sine():

@@ -1,7 +1,7 @@
 """report.html shows an ``untrustworthy`` verdict with its reasons (issue 13, item 2)."""
 
-from ocl_sim import pipeline as pl
-from ocl_sim.scenario_io import load_scenario
+from ocl_sim.run import pipeline as pl
+from ocl_sim.spec.files import load_scenario
 
 
 def test_a_real_short_run_is_trustworthy(short_run):
@@ -13,7 +13,7 @@ def test_a_real_short_run_is_trustworthy(short_run):
 
 
 def test_untrustworthy_verdict_and_reasons_in_the_report(short_run, short_scenario_file):
-    from ocl_sim.report import render_run_report
+    from ocl_sim.report.run import render_run_report
 
     reason = "pantograph 1: uplift 7197 mm at support uniform/5 <b>"
     summary = {

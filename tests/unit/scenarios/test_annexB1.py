@@ -21,7 +21,7 @@ import pytest
 import yaml
 
 from ocl_sim.errors import ScenarioError
-from ocl_sim.scenario_io import load_scenario
+from ocl_sim.spec.files import load_scenario
 
 ROOT = Path(__file__).resolve().parents[3]
 SCENARIO = ROOT / "scenarios" / "annexB1.yaml"

@@ -24,7 +24,7 @@ import yaml
 
 import ocl_sim
 from ocl_sim.errors import ScenarioError
-from ocl_sim.scenario_io import load_scenario
+from ocl_sim.spec.files import load_scenario
 
 ROOT = Path(__file__).resolve().parents[3]
 SCENARIO = ROOT / "scenarios" / "annexB2.yaml"

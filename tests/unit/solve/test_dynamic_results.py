@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pytest
 
-from ocl_sim.results import (
+from ocl_sim.results.files import (
     PANTOGRAPH_KEYS,
     SUMMARY_KEYS,
     TimeSeries,

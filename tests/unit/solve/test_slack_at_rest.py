@@ -166,7 +166,7 @@ def test_a_slack_dropper_that_stays_slack_acts_as_absent(lines):
 
 
 def test_summary_lists_the_droppers_slack_at_rest(lines):
-    from ocl_sim.pipeline import equilibrium_summary
+    from ocl_sim.run.pipeline import equilibrium_summary
 
     _, taut, eq, i = lines
     assert equilibrium_summary(taut) == {"droppers": taut.model.droppers.count, "slack_at_rest": []}

@@ -9,11 +9,11 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
+from ocl_sim.batch.sweep import cache_key, complete_result, load_sweep
 from ocl_sim.cli import app
 from ocl_sim.errors import ScenarioError
 from ocl_sim.spec.loader import format_loc
-from ocl_sim.sweep import cache_key, complete_result, load_sweep
-from ocl_sim.sweep_spec import parse_field_path
+from ocl_sim.spec.sweep import parse_field_path
 
 ROOT = Path(__file__).resolve().parents[3]
 BASE = ROOT / "scenarios" / "annexA_id1.yaml"

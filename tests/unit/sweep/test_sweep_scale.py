@@ -9,9 +9,9 @@ from pathlib import Path
 
 from typer.testing import CliRunner
 
+from ocl_sim.batch.sweep import case_ids
 from ocl_sim.cli import app
-from ocl_sim.sweep import case_ids
-from ocl_sim.sweep_spec import SweepSpec
+from ocl_sim.spec.sweep import SweepSpec
 
 ROOT = Path(__file__).resolve().parents[3]
 BASE = ROOT / "scenarios" / "annexA_id1.yaml"

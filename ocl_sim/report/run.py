@@ -1,10 +1,10 @@
 """The HTML validation report of a run: ``report.html`` in every run folder (issue 6).
 
 One self-contained file rendered with Jinja2 from ``templates/report.html``: inline CSS, plots
-as inline SVG (matplotlib, :mod:`ocl_sim.plots`), no external resources and no JavaScript,
+as inline SVG (matplotlib, :mod:`ocl_sim.report.plots`), no external resources and no JavaScript,
 printable on A4. What it contains and why is described in ``docs/report.md``.
 
-:func:`render_run_report` is called by :func:`ocl_sim.pipeline.run_scenario` inside the atomic
+:func:`render_run_report` is called by :func:`ocl_sim.run.pipeline.run_scenario` inside the atomic
 write of the run folder; everything it needs is what the run already computed (the summary,
 the time histories, the compiled model); the static check of clause 7.3 (elasticity curve) is
 computed here.
@@ -18,14 +18,13 @@ import importlib.metadata
 import platform
 import subprocess
 import sys
-from pathlib import Path
 from typing import Any
 
 import jinja2
 import numpy as np
 
 from ocl_sim import __version__
-from ocl_sim.paths import templates_dir
+from ocl_sim.paths import checkout_root, templates_dir
 
 __all__ = [
     "LIBRARIES",
@@ -89,7 +88,7 @@ QUANTITY_LABELS = {
 # -- identity of the tool and the machine ------------------------------------------------------
 @functools.cache
 def _git_commit() -> str | None:
-    root = Path(__file__).resolve().parent.parent
+    root = checkout_root()
     if not (root / ".git").exists():
         return None
     try:
@@ -218,8 +217,8 @@ def _section_mask(x: np.ndarray, section: tuple[float, float]) -> np.ndarray:
 
 
 def _plots(summary: dict, series, scenario, static: dict | None) -> dict[str, str]:
-    from ocl_sim import plots
     from ocl_sim.post.filters import butterworth_lowpass
+    from ocl_sim.report import plots
 
     flt = scenario.analysis.filter
     dt_s = series.dt_s
@@ -313,7 +312,7 @@ def _nan(v: Any) -> float:
 def static_for_report(scenario, equilibrium=None) -> tuple[dict | None, str]:
     """The static check (7.3) shown in the report, and a sentence saying what it is.
 
-    With ``validation.static`` set: :func:`ocl_sim.static_check.run_static_check` (the checks
+    With ``validation.static`` set: :func:`ocl_sim.assess.static_check.run_static_check` (the checks
     against the reference table). Otherwise the elasticity of the middle span of the first
     tension length at :data:`DEFAULT_ELASTICITY_FORCE_N` (no checks). ``None`` where neither
     can be computed (the reason is in the sentence).
@@ -322,7 +321,7 @@ def static_for_report(scenario, equilibrium=None) -> tuple[dict | None, str]:
 
     target = scenario.validation.static
     if target is not None:
-        from ocl_sim.static_check import run_static_check
+        from ocl_sim.assess.static_check import run_static_check
 
         try:
             result = run_static_check(scenario)
@@ -387,7 +386,7 @@ def static_for_report(scenario, equilibrium=None) -> tuple[dict | None, str]:
 
 # -- the report --------------------------------------------------------------------------------
 def _model_section(scenario, model, summary: dict) -> dict[str, Any]:
-    from ocl_sim.model_summary import model_summary
+    from ocl_sim.model.summary import model_summary
 
     ms = model_summary(model, scenario)
     wires = scenario.catenary.wires
@@ -471,7 +470,7 @@ def report_context(
     date: str | None = None,
 ) -> dict[str, Any]:
     """Everything ``templates/report.html`` shows (plain data and inline SVG strings)."""
-    from ocl_sim.pipeline import check_counts, shown_decimals, verdict, with_strict
+    from ocl_sim.run.pipeline import check_counts, shown_decimals, verdict, with_strict
 
     # with_strict: a summary.json written before "shown"/"passed_strict" existed still renders
     checks = [with_strict(c) for c in summary["checks"]]
@@ -548,13 +547,13 @@ def render_run_report(
     Parameters
     ----------
     loaded
-        The :class:`~ocl_sim.scenario_io.LoadedScenario` that was run.
+        The :class:`~ocl_sim.spec.files.LoadedScenario` that was run.
     prep
-        The run's :class:`~ocl_sim.pipeline.Prepared` (compiled model and equilibrium).
+        The run's :class:`~ocl_sim.run.pipeline.Prepared` (compiled model and equilibrium).
     summary
         The run's ``summary.json`` content.
     series
-        The run's :class:`~ocl_sim.results.TimeSeries`.
+        The run's :class:`~ocl_sim.results.files.TimeSeries`.
     date
         Date printed in the header (default: now, UTC).
     rerendered

@@ -4,7 +4,8 @@ A run folder (docs/results.md) holds everything the report is made of: the resol
 ``summary.json`` and ``timeseries.h5``. Rendering again needs no simulation — only the compiled
 model and its static equilibrium, which are cheap and deterministic — so a report can be
 refreshed after a change of the template or the plots, or rendered for a run whose report
-was deleted. The folder must be one run's, unchanged (:func:`ocl_sim.results.read_run_folder`):
+was deleted. The folder must be one run's, unchanged
+(:func:`ocl_sim.results.files.read_run_folder`):
 every file has the SHA-256 that ``manifest.json`` records, ``summary.json`` has the structure
 of docs/results.md and the resolved scenario's SHA-256 is its ``input_sha256``. The new
 ``report.html`` replaces the old one in one rename; on any error nothing is written.
@@ -15,7 +16,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ocl_sim.errors import ScenarioError
-from ocl_sim.results import BOUND_FILES
+from ocl_sim.results.files import BOUND_FILES
 
 __all__ = ["RUN_FILES", "render_folder_report", "rerender_report", "verify_run_folder"]
 
@@ -30,9 +31,9 @@ def verify_run_folder(run_dir: Path) -> None:
     Raises
     ------
     ScenarioError
-        As :func:`ocl_sim.results.read_run_folder` (exit status 2).
+        As :func:`ocl_sim.results.files.read_run_folder` (exit status 2).
     """
-    from ocl_sim.results import read_run_folder
+    from ocl_sim.results.files import read_run_folder
 
     read_run_folder(Path(run_dir), series=False)
 
@@ -48,9 +49,9 @@ def render_folder_report(run_dir: Path, date: str | None = None) -> str:
     """
     import jinja2
 
-    from ocl_sim.pipeline import prepare
-    from ocl_sim.report import render_run_report
-    from ocl_sim.results import read_run_folder
+    from ocl_sim.report.run import render_run_report
+    from ocl_sim.results.files import read_run_folder
+    from ocl_sim.run.pipeline import prepare
 
     run = read_run_folder(Path(run_dir))
     prep = prepare(run.loaded.scenario)
@@ -95,7 +96,7 @@ def rerender_report(run_dir: Path, date: str | None = None) -> Path:
         ``manifest.json`` (edited, or of different runs) or are malformed, or the resolved
         scenario is not the one ``summary.json`` was computed from (exit status 2).
     """
-    from ocl_sim.atomic import write_text_atomic
+    from ocl_sim.results.atomic import write_text_atomic
 
     html = render_folder_report(run_dir, date=date)
     target = Path(run_dir) / "report.html"

@@ -7,9 +7,9 @@ from pathlib import Path
 import jinja2
 
 from ocl_sim import __version__
-from ocl_sim.atomic import atomic_folder
 from ocl_sim.paths import templates_dir
-from ocl_sim.plots import elasticity_svg
+from ocl_sim.report.plots import elasticity_svg
+from ocl_sim.results.atomic import atomic_folder
 
 
 def _environment() -> jinja2.Environment:
@@ -21,7 +21,7 @@ def _environment() -> jinja2.Environment:
 
 
 def render_static_html(result: dict, table: str | None) -> str:
-    """Render ``static.html`` from a static-check result (see ``ocl_sim.static_check``)."""
+    """Render ``static.html`` from a static-check result (see ``ocl_sim.assess.static_check``)."""
     references = [
         (c["x_m"], c["reference"]) for c in result["checks"] if c["quantity"] == "elasticity"
     ]

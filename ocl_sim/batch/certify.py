@@ -24,11 +24,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ocl_sim.atomic import check_output_folder, clean_stale, write_text_atomic
-from ocl_sim.envelope import SPEED_ALLOWANCE_WAVE_FRACTION
+from ocl_sim.assess.envelope import SPEED_ALLOWANCE_WAVE_FRACTION
+from ocl_sim.batch.workers import die_with_parent
 from ocl_sim.errors import ScenarioError
 from ocl_sim.paths import scenarios_dir
-from ocl_sim.workers import die_with_parent
+from ocl_sim.results.atomic import check_output_folder, clean_stale, write_text_atomic
 
 __all__ = [
     "CERTIFICATE_KEYS",
@@ -108,7 +108,7 @@ def plan_cases(paths: Sequence[Path]) -> list[Case]:
     ScenarioError
         If a file does not load (nothing is run then).
     """
-    from ocl_sim.scenario_io import load_scenario
+    from ocl_sim.spec.files import load_scenario
 
     cases: list[Case] = []
     statics: set[tuple[str, str]] = set()
@@ -159,7 +159,7 @@ def _key_figures_dynamic(summary: dict) -> list[dict]:
 
 def _line_facts(scenario) -> dict[str, Any]:
     """What 10.3 compares: configuration of line and train, speed, frequency range."""
-    from ocl_sim.characteristics import scenario_wave_characteristics
+    from ocl_sim.model.characteristics import scenario_wave_characteristics
 
     wires = scenario.catenary.wires
     waves = scenario_wave_characteristics(scenario)
@@ -185,7 +185,7 @@ def run_case(case: Case, output_dir: str) -> dict[str, Any]:
     the message.
     """
     from ocl_sim.errors import OclError
-    from ocl_sim.scenario_io import load_scenario
+    from ocl_sim.spec.files import load_scenario
 
     t0 = time.perf_counter()
     out = Path(output_dir)
@@ -210,8 +210,8 @@ def run_case(case: Case, output_dir: str) -> dict[str, Any]:
         entry["input_files"] = loaded.input_hashes()
         entry["facts"] = _line_facts(sc)
         if case.kind == "static":
-            from ocl_sim.static_check import run_static_check
-            from ocl_sim.static_report import write_static_results
+            from ocl_sim.assess.static_check import run_static_check
+            from ocl_sim.report.static import write_static_results
 
             result = run_static_check(sc)
             table = sc.validation.static.table
@@ -236,11 +236,11 @@ def run_case(case: Case, output_dir: str) -> dict[str, Any]:
                 },
                 report=str((folder / "static.html").relative_to(out)),
             )
-            from ocl_sim.pipeline import input_sha256
+            from ocl_sim.run.pipeline import input_sha256
 
             entry["input_sha256"] = input_sha256(sc)
         else:
-            from ocl_sim.pipeline import check_counts, run_scenario, shown_decimals, with_strict
+            from ocl_sim.run.pipeline import check_counts, run_scenario, shown_decimals, with_strict
 
             res = run_scenario(loaded, out, progress=False)
             s = res.summary
@@ -387,7 +387,7 @@ def _inputs(cases: list[dict]) -> dict[str, Any]:
 
 def render_certificate_html(cert: dict[str, Any]) -> str:
     """Render ``certificate.html`` from the certificate data."""
-    from ocl_sim.report import environment
+    from ocl_sim.report.run import environment
 
     return environment().get_template("certificate.html").render(cert=cert)
 
@@ -426,7 +426,7 @@ def write_certificate(
     dict
         The certificate (``certificate.json``).
     """
-    from ocl_sim.report import machine_identity, now_utc, tool_identity
+    from ocl_sim.report.run import machine_identity, now_utc, tool_identity
 
     files = list(paths) if paths else default_scenarios()
     cases = plan_cases(files)
@@ -466,7 +466,7 @@ def write_certificate(
     else:
         # heaviest first so that the pool ends together
         order = sorted(cases, key=lambda c: c.kind == "static")
-        # the workers end with this process, even when it is killed (ocl_sim.workers)
+        # the workers end with this process, even when it is killed (ocl_sim.batch.workers)
         with ProcessPoolExecutor(
             max_workers=n, initializer=die_with_parent, initargs=(os.getpid(),)
         ) as pool:

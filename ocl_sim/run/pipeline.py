@@ -19,13 +19,12 @@ from typing import Any
 import numpy as np
 
 from ocl_sim import __version__
-from ocl_sim.atomic import atomic_folder
+from ocl_sim.assess.plausibility import plan_advisories, result_sanity_reasons
 from ocl_sim.errors import ModelError, SolverError
 from ocl_sim.model.compile import compile_model
 from ocl_sim.model.model import Model
 from ocl_sim.model.options import apply_dynamic_options
 from ocl_sim.model.pantograph import pantograph_chain, pantograph_matrices, uplift_force_for_mean
-from ocl_sim.plausibility import plan_advisories, result_sanity_reasons
 from ocl_sim.post.bands import band_std
 from ocl_sim.post.filters import butterworth_lowpass, filter_info
 from ocl_sim.post.statistics import contact_force_statistics
@@ -35,11 +34,12 @@ from ocl_sim.post.uplift import (
     max_uplift_at_supports,
     passage_times_s,
 )
-from ocl_sim.results import TimeSeries, write_manifest, write_summary, write_timeseries
-from ocl_sim.scenario_io import LoadedScenario, resolved_yaml
+from ocl_sim.results.atomic import atomic_folder
+from ocl_sim.results.files import TimeSeries, write_manifest, write_summary, write_timeseries
 from ocl_sim.solve.banded import ColumnCacheFullError
 from ocl_sim.solve.dynamic import DynamicSettings, PantographInput, Simulation, simulate
 from ocl_sim.solve.equilibrium import Equilibrium, solve_equilibrium
+from ocl_sim.spec.files import LoadedScenario, resolved_yaml
 from ocl_sim.spec.scenario import Scenario
 
 __all__ = [
@@ -363,7 +363,8 @@ def plan_run(model: Model, scenario: Scenario, settings: DynamicSettings | None 
     Advisories (not errors): a run-in shorter than :data:`ADVISORY_RUN_IN_SPANS`, a time
     step too coarse for the mesh or for 0–20 Hz (:func:`discretisation_advisories`, with the
     time step and integrator of ``settings``, default the scenario's), and the physical
-    plausibility advisories of :func:`ocl_sim.plausibility.plan_advisories` (v/c above 0.7, an
+    plausibility advisories of :func:`ocl_sim.assess.plausibility.plan_advisories`
+    (v/c above 0.7, an
     estimated uplift above the system height, droppers far softer than the wires).
 
     Raises
@@ -923,7 +924,8 @@ def _labelled_uplift_mm(res: dict[str, Any], quantity: str) -> float:
 
 
 #: Verdict of a run whose results fail the sanity check of
-#: :func:`ocl_sim.plausibility.result_sanity_reasons` (exit status 3, :attr:`RunResult.exit_code`).
+#: :func:`ocl_sim.assess.plausibility.result_sanity_reasons`
+#: (exit status 3, :attr:`RunResult.exit_code`).
 UNTRUSTWORTHY = "untrustworthy"
 
 
@@ -932,7 +934,7 @@ def verdict(checks: list[dict[str, Any]], strict: bool = False, reasons: Sequenc
 
     ``strict``: by ``passed_strict`` (no rounding to the printed precision) instead of
     ``passed``, the basis of the run's verdict. ``reasons``: why the results cannot be trusted
-    (:func:`ocl_sim.plausibility.result_sanity_reasons`); any reason makes the verdict
+    (:func:`ocl_sim.assess.plausibility.result_sanity_reasons`); any reason makes the verdict
     :data:`UNTRUSTWORTHY` whatever the checks say — such results neither pass nor fail.
     """
     if reasons:
@@ -1047,7 +1049,7 @@ def run_scenario(loaded: LoadedScenario, output_dir: Path, progress: bool = True
         write_summary(summary, work / "summary.json")
         write_timeseries(series, work / "timeseries.h5")
         (work / "report.txt").write_text(report_text(summary), encoding="utf-8")
-        from ocl_sim.report import render_run_report  # the HTML report (docs/report.md)
+        from ocl_sim.report.run import render_run_report  # the HTML report (docs/report.md)
 
         (work / "report.html").write_text(
             render_run_report(loaded, prep, summary, series), encoding="utf-8"
@@ -1098,7 +1100,7 @@ def build_summary(
     """The ``summary.json`` contract of docs/results.md.
 
     ``trustworthy`` / ``untrustworthy_reasons``: the result sanity check
-    (:func:`ocl_sim.plausibility.result_sanity_reasons`); with a reason the verdicts are
+    (:func:`ocl_sim.assess.plausibility.result_sanity_reasons`); with a reason the verdicts are
     ``"untrustworthy"`` (:func:`verdict`), never ``"pass"``.
     """
     sc = prep.scenario

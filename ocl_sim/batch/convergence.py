@@ -17,9 +17,9 @@ import math
 from pathlib import Path
 from typing import Any
 
-from ocl_sim.atomic import write_text_atomic
 from ocl_sim.errors import OclError
-from ocl_sim.pipeline import TEXT_FIGURES
+from ocl_sim.results.atomic import write_text_atomic
+from ocl_sim.run.pipeline import TEXT_FIGURES
 from ocl_sim.spec.scenario import Scenario
 
 __all__ = [
@@ -130,7 +130,7 @@ def check_convergence(
         [{"name", "label", "time_step_s", "element_length_m", "advisories", "changes"}]}``; a
         variant that cannot run has ``"error"`` instead of ``"changes"``.
     """
-    from ocl_sim.pipeline import _Progress, postprocess, prepare, simulate_scenario
+    from ocl_sim.run.pipeline import _Progress, postprocess, prepare, simulate_scenario
 
     variants = []
     for name, (label, setting) in CONVERGENCE_VARIANTS.items():
@@ -168,7 +168,7 @@ def check_convergence(
 
 def write_convergence(convergence: dict[str, Any], folder: Path) -> Path:
     """Write ``folder/convergence.json`` atomically (NaN as ``null``)."""
-    from ocl_sim.results import _finite, _json_default
+    from ocl_sim.results.files import _finite, _json_default
 
     path = Path(folder) / "convergence.json"
     text = json.dumps(_finite(convergence), indent=2, default=_json_default, allow_nan=False)

@@ -10,17 +10,17 @@ Three kinds of rule, each derived below from the physics of the model or from th
   speed (:func:`time_step_problems`), a contact force beyond the small-slope model of the wires
   or not positive (:func:`contact_force_problems`), a model whose memory estimate exceeds the
   machine's (:func:`memory_problems`).
-* **Advisories** (:func:`plan_advisories`; added by :func:`ocl_sim.pipeline.plan_run` to
+* **Advisories** (:func:`plan_advisories`; added by :func:`ocl_sim.run.pipeline.plan_run` to
   ``RunPlan.advisories``, hence the ``note:`` lines of ``ocl run``, ``summary.json``
   ``run.advisories`` and the report): cases that run but are doubtful — v/c above 0.7
   (:func:`speed_advisories`), an estimated uplift above the system height
   (:func:`uplift_advisories`), droppers much softer than the wires they join
   (:func:`dropper_stiffness_advisories`).
 * **Result sanity** (:func:`result_sanity_reasons`; used by
-  :func:`ocl_sim.pipeline.build_summary`): results outside what the model can represent — an
+  :func:`ocl_sim.run.pipeline.build_summary`): results outside what the model can represent — an
   uplift at a support larger than the system height there, or contact lost for longer than the
   clause-9 statistics can describe. Such a run's verdict is ``"untrustworthy"``, never
-  ``"pass"`` (exit status 3, :attr:`ocl_sim.pipeline.RunResult.exit_code`).
+  ``"pass"`` (exit status 3, :attr:`ocl_sim.run.pipeline.RunResult.exit_code`).
 
 Every function is plain: scenario (and model or results) in, lines out. Units are in the names.
 """
@@ -34,7 +34,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from ocl_sim.characteristics import (
+from ocl_sim.model.characteristics import (
     KMH_TO_M_S,
     RECOMMENDED_SPEED_FRACTION,
     scenario_wave_characteristics,
@@ -76,12 +76,12 @@ __all__ = [
 Problem = tuple[Loc, str]
 
 #: Top of the frequency range of interest [Hz] (9.2, 11.3): the bands 0–5, 5–20 and 0–20 Hz are
-#: always in ``summary.json`` (``ocl_sim.pipeline.STANDARD_BANDS_HZ``).
+#: always in ``summary.json`` (``ocl_sim.run.pipeline.STANDARD_BANDS_HZ``).
 FREQUENCY_OF_INTEREST_HZ = 20.0
 #: Travel of the contact point per time step above which a run is refused [shortest dropper
 #: bays]: beyond one bay the pantograph can pass a dropper between steps. Every element is at
 #: most a bay long, so it lies above the advisory of
-#: :func:`ocl_sim.pipeline.discretisation_advisories` (half an element).
+#: :func:`ocl_sim.run.pipeline.discretisation_advisories` (half an element).
 ERROR_TRAVEL_PER_STEP_BAYS = 1.0
 #: Relative error of the small-slope vertical force of a wire above which a contact force is
 #: refused [-]: Table 2's tolerance on σ (±20 %), the loosest on a force.
@@ -132,7 +132,7 @@ def _contact_wave_speed_m_s(sc: Scenario) -> float:
 def target_forces_N(sc: Scenario) -> list[float]:
     """Mean contact force of each pantograph at the scenario speed [N] (Table 3 or the law).
 
-    As :func:`ocl_sim.pipeline.target_mean_forces_N`: the given mean, or
+    As :func:`ocl_sim.run.pipeline.target_mean_forces_N`: the given mean, or
     ``static_force_N + coefficient_N_h2_km2 · v²`` (v in km/h).
     """
     v = float(sc.operation.speed_kmh)
@@ -256,7 +256,7 @@ def time_step_problems(sc: Scenario) -> list[Problem]:
        dropper- and span-passing frequencies ``v/s``), is not sampled in the moving frame and
        the speed cannot be carried. Every element of the mesh is at most that long (droppers
        and supports are nodes), so the load then also skips whole elements: the rule lies above
-       the advisory of :func:`ocl_sim.pipeline.discretisation_advisories` (half an element
+       the advisory of :func:`ocl_sim.run.pipeline.discretisation_advisories` (half an element
        per step), whatever the mesh. (A rule in elements, ``v·Δt > l_e``, would refuse a fine
        mesh at the default step — 0.05 m at 1 ms and 320 km/h travels 1.8 elements — where the
        time step, not the mesh, limits the resolution; the advisory covers that.)
@@ -472,7 +472,7 @@ def memory_estimate(sc: Scenario) -> MemoryEstimate:
       displacement (recorded, copied and filtered: 24 B measured); twice over while the
       mean-force correction keeps the previous pass. Steps: the rearmost pantograph runs from the
       middle of the first span (or the given start) to the end of the analysis section, plus
-      0.25 s (:func:`ocl_sim.pipeline.plan_run`).
+      0.25 s (:func:`ocl_sim.run.pipeline.plan_run`).
 
     The estimate is meant as a lower bound (about 1.2–1.5× below peak resident memory in the
     measurements of ``docs/benchmarks.md``): a run refused by it would not have fitted.
@@ -639,7 +639,7 @@ def plausibility_problems(sc: Scenario) -> list[Problem]:
 
 # -- advisories -----------------------------------------------------------------------------------
 def speed_advisories(sc: Scenario) -> tuple[str, ...]:
-    """v/c above :data:`~ocl_sim.characteristics.RECOMMENDED_SPEED_FRACTION` (0.7).
+    """v/c above :data:`~ocl_sim.model.characteristics.RECOMMENDED_SPEED_FRACTION` (0.7).
 
     Derivation: the uplift of the moving-load string grows as ``1/(1 − (v/c)²)``
     (:func:`speed_problems`), twice the static one at 0.7 c, and the Doppler factor
@@ -854,7 +854,7 @@ def result_sanity_reasons(results: Sequence[dict[str, Any]], model) -> list[str]
     Parameters
     ----------
     results
-        Per-pantograph results of :func:`ocl_sim.pipeline.postprocess`.
+        Per-pantograph results of :func:`ocl_sim.run.pipeline.postprocess`.
     model
         The model that was run (support heights).
 

@@ -2,7 +2,7 @@
 
 from dataclasses import dataclass
 
-from ocl_sim.characteristics import (
+from ocl_sim.model.characteristics import (
     RECOMMENDED_SPEED_FRACTION,
     WaveCharacteristics,
     scenario_wave_characteristics,

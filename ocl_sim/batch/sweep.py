@@ -1,6 +1,6 @@
-"""Sweeps and batches: many runs of :func:`ocl_sim.pipeline.run_scenario`, in parallel, cached.
+"""Sweeps and batches: many runs of :func:`ocl_sim.run.pipeline.run_scenario`, in parallel, cached.
 
-``ocl sweep SWEEP.yaml -o OUT`` expands a sweep file (:mod:`ocl_sim.sweep_spec`) into cases and
+``ocl sweep SWEEP.yaml -o OUT`` expands a sweep file (:mod:`ocl_sim.spec.sweep`) into cases and
 writes ``OUT/<sweep name>/``:
 
 * ``<case id>/``: the full ``ocl run`` results of each case (written atomically by the
@@ -45,7 +45,7 @@ from pydantic import BaseModel, ValidationError
 
 from ocl_sim import __version__
 from ocl_sim.errors import OclError, ScenarioError
-from ocl_sim.scenario_io import LoadedScenario, resolved_dict, resolved_yaml, validate_document
+from ocl_sim.spec.files import LoadedScenario, resolved_dict, resolved_yaml, validate_document
 from ocl_sim.spec.loader import (
     LoadedDocument,
     Loc,
@@ -55,7 +55,7 @@ from ocl_sim.spec.loader import (
     validation_messages,
 )
 from ocl_sim.spec.scenario import Scenario
-from ocl_sim.sweep_spec import METRICS, SweepFile, SweepSpec, parse_field_path
+from ocl_sim.spec.sweep import METRICS, SweepFile, SweepSpec, parse_field_path
 
 __all__ = [
     "EXECUTORS",
@@ -453,7 +453,7 @@ class Outcome:
 
 def _run_case(case: Case, out_dir: str | None) -> Outcome:
     """Run a case in this process; into ``out_dir`` or, without one, into memory."""
-    from ocl_sim.pipeline import run_scenario
+    from ocl_sim.run.pipeline import run_scenario
 
     t0 = time.perf_counter()
     loaded = _CaseScenario(
@@ -484,7 +484,7 @@ def _run_case(case: Case, out_dir: str | None) -> Outcome:
 
 
 def _write_files(folder: Path, files: dict[str, bytes]) -> None:
-    from ocl_sim.atomic import atomic_folder
+    from ocl_sim.results.atomic import atomic_folder
 
     with atomic_folder(folder) as work:
         for name, data in files.items():
@@ -494,7 +494,7 @@ def _write_files(folder: Path, files: dict[str, bytes]) -> None:
 def complete_result(folder: Path, key: str) -> bool:
     """Whether ``folder`` holds a complete ``ocl run`` result whose cache key is ``key``."""
     from ocl_sim.errors import OclError
-    from ocl_sim.results import read_run_folder
+    from ocl_sim.results.files import read_run_folder
 
     if not all((folder / name).is_file() for name in RESULT_FILES):
         return False
@@ -518,7 +518,7 @@ def _local(cases: list[Case], out_dir: Path, jobs: int, done: Callable[[Outcome]
     saved = {k: os.environ.get(k) for k in _WORKER_ENV}
     for k, v in _WORKER_ENV.items():
         os.environ.setdefault(k, v)
-    from ocl_sim.workers import die_with_parent
+    from ocl_sim.batch.workers import die_with_parent
 
     # workers end with this process, even when it is killed (docs/sweeps.md)
     pool = cf.ProcessPoolExecutor(
@@ -688,8 +688,9 @@ _UNNAMED_TEMP = re.compile(r"^\.(tmp|old)-.+-[A-Za-z0-9_]{8}$")
 
 def _clean(root: Path) -> None:
     """Remove what a killed sweep left: the summary files, the hidden temporary folders and
-    files of writers that are gone (:func:`ocl_sim.atomic.clean_stale`; never a live one's)."""
-    from ocl_sim.atomic import _TEMP, _pid_alive, clean_stale
+    files of writers that are gone
+    (:func:`ocl_sim.results.atomic.clean_stale`; never a live one's)."""
+    from ocl_sim.results.atomic import _TEMP, _pid_alive, clean_stale
 
     for name in SWEEP_FILES:
         (root / name).unlink(missing_ok=True)
@@ -733,7 +734,7 @@ def run_sweep(
     t0 = time.perf_counter()
     stream = stream or sys.stderr
     jobs = jobs or default_jobs()
-    from ocl_sim.atomic import check_output_folder
+    from ocl_sim.results.atomic import check_output_folder
 
     root = Path(output_dir) / sweep.spec.name
     check_output_folder(Path(output_dir), [sweep.spec.name])  # before anything runs or is written
@@ -872,7 +873,7 @@ def metric_plots(sweep: Sweep, rows: list[dict[str, Any]], columns: list[str]) -
     One line per pantograph and combination of the other varied fields; without a numeric
     varied field, against the case number.
     """
-    from ocl_sim.plots import figure_svg, plt
+    from ocl_sim.report.plots import figure_svg, plt
 
     ok = [r for r in rows if r["status"] == "ok" and r["verdict"] != ""]
     if not ok:
@@ -1012,7 +1013,7 @@ def run_batch(
 ) -> list[Outcome]:
     """Run scenarios in parallel into ``output_dir/<name>/``; a failing one does not stop the
     others. Returns the outcomes in the order of ``loaded``."""
-    from ocl_sim.atomic import check_output_folder, clean_stale
+    from ocl_sim.results.atomic import check_output_folder, clean_stale
 
     cases = batch_cases(loaded)
     check_output_folder(Path(output_dir), [c.id for c in cases])  # before anything runs
@@ -1075,12 +1076,12 @@ def batch_command(
     OclError
         Bad input: no scenario found, an invalid scenario, two scenarios of one name.
     """
-    from ocl_sim.scenario_io import load_scenario
+    from ocl_sim.spec.files import load_scenario
 
     files = scenario_files(paths)
     if not files:
         raise ScenarioError(f"{' '.join(map(str, paths))}: no scenario files found")
-    from ocl_sim.atomic import check_output_folder
+    from ocl_sim.results.atomic import check_output_folder
 
     loaded = [load_scenario(f) for f in files]
     check_distinct_names(loaded)
@@ -1097,7 +1098,7 @@ def batch_command(
         if o.status == "error":
             echo(f"{o.id}: ERROR (exit {o.exit_code}) {o.error}")
         else:
-            from ocl_sim.pipeline import check_counts
+            from ocl_sim.run.pipeline import check_counts
 
             s = _read_summary(folder) or {"checks": []}
             failed = [c for c in s["checks"] if not c["passed"]]

@@ -570,7 +570,7 @@ class RunFolder:
 
     folder: Path
     loaded: Any
-    """The :class:`~ocl_sim.scenario_io.LoadedScenario` of ``scenario.resolved.yaml``."""
+    """The :class:`~ocl_sim.spec.files.LoadedScenario` of ``scenario.resolved.yaml``."""
     summary: dict[str, Any]
     series: TimeSeries | None
     """``None`` when read with ``series=False``."""
@@ -630,8 +630,8 @@ def read_run_folder(folder: Path, series: bool = True) -> RunFolder:
     import io
 
     from ocl_sim.errors import ScenarioError
-    from ocl_sim.pipeline import input_sha256
-    from ocl_sim.scenario_io import load_scenario
+    from ocl_sim.run.pipeline import input_sha256
+    from ocl_sim.spec.files import load_scenario
 
     folder = Path(folder)
     rerun = f"run the scenario again (ocl run {folder / 'scenario.resolved.yaml'})"
