@@ -42,8 +42,8 @@ def main(argv: list[str] | None = None) -> int:
 
     from dataclasses import replace
 
+    from ocl_sim.assess.inputs import load_scenario
     from ocl_sim.run import pipeline as pl
-    from ocl_sim.spec.files import load_scenario
 
     sc = load_scenario(args.scenario).scenario
     if args.length_factor != 1:

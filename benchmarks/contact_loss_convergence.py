@@ -155,6 +155,7 @@ def _pantograph_record(
 
 def cmd_run(args: argparse.Namespace) -> int:
     """Run the base case and the variants of one scenario (``run`` command)."""
+    from ocl_sim.assess.inputs import load_scenario
     from ocl_sim.errors import ModelError, SolverError
     from ocl_sim.run.pipeline import (
         MAX_MEAN_FORCE_PASSES,
@@ -162,7 +163,6 @@ def cmd_run(args: argparse.Namespace) -> int:
         prepare,
         target_mean_forces_N,
     )
-    from ocl_sim.spec.files import load_scenario
 
     sc = load_scenario(args.scenario).scenario
     out = Path(args.out)

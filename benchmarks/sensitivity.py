@@ -85,7 +85,7 @@ def _changed(sc, change: dict):
 
 
 def cmd_run(args) -> int:
-    from ocl_sim.spec.files import load_scenario
+    from ocl_sim.assess.inputs import load_scenario
 
     sc = load_scenario(args.scenario).scenario
     out = Path(args.out)

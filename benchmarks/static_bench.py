@@ -22,10 +22,10 @@ from pathlib import Path
 
 import numpy as np
 
+from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.model.compile import compile_model
 from ocl_sim.solve.elasticity import PerturbationSolver
 from ocl_sim.solve.equilibrium import solve_equilibrium
-from ocl_sim.spec.files import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_SCENARIOS = ["annexA_id1", "annexA_id3", "annexA_id5"]

@@ -58,7 +58,7 @@ def validate(
 
     Folders are searched for *.yaml files; a component names its kind in its schema comment.
     """
-    from ocl_sim.spec.files import validate_file
+    from ocl_sim.assess.inputs import validate_file
 
     files = _yaml_files(paths)
     if not files:
@@ -83,7 +83,8 @@ def show(
     scenario: Annotated[Path, typer.Argument(help="Scenario file.")],
 ) -> None:
     """Print the fully resolved scenario (includes merged, defaults filled) as YAML."""
-    from ocl_sim.spec.files import load_scenario, resolved_yaml
+    from ocl_sim.assess.inputs import load_scenario
+    from ocl_sim.spec.files import resolved_yaml
 
     try:
         loaded = load_scenario(scenario)
@@ -131,9 +132,9 @@ def compile_(
     speed, v/c, the Doppler factor α, the reflection coefficient r and the amplification γ = r/α;
     a warning when v > 0.7·c.
     """
+    from ocl_sim.assess.inputs import load_scenario
     from ocl_sim.model.compile import compile_model
     from ocl_sim.model.summary import model_summary
-    from ocl_sim.spec.files import load_scenario
 
     try:
         loaded = load_scenario(scenario)
@@ -157,10 +158,10 @@ def static(
     Writes OUTPUT/<scenario name>/static.json and static.html; exit status 0 when every check
     passes, 1 when one fails.
     """
+    from ocl_sim.assess.inputs import load_scenario
     from ocl_sim.assess.static_check import run_static_check
     from ocl_sim.report.static import static_table_text, write_static_results
     from ocl_sim.results.atomic import check_output_folder
-    from ocl_sim.spec.files import load_scenario
 
     try:
         loaded = load_scenario(scenario)
@@ -216,6 +217,7 @@ def run(
     the run's uplift, printed as a table and written to convergence.json; verdict and exit
     status stay those of the run (docs/results.md).
     """
+    from ocl_sim.assess.inputs import load_scenario
     from ocl_sim.run.pipeline import (
         check_counts,
         run_scenario,
@@ -223,7 +225,6 @@ def run(
         verdict,
         with_strict,
     )
-    from ocl_sim.spec.files import load_scenario
 
     if jobs is not None or executor != "local" or address or any(p.is_dir() for p in scenarios):
         if check_convergence:
@@ -453,7 +454,7 @@ def envelope(
         scenario_facts,
         validated_domains,
     )
-    from ocl_sim.spec.files import load_scenario
+    from ocl_sim.assess.inputs import load_scenario
 
     try:
         facts = scenario_facts(load_scenario(scenario).scenario)

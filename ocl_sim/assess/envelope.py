@@ -187,7 +187,7 @@ def assess_envelope(facts: dict[str, Any], domains: Iterable[dict[str, Any]]) ->
 
 
 def _load(path: Path):
-    from ocl_sim.spec.files import load_scenario
+    from ocl_sim.assess.inputs import load_scenario
 
     return load_scenario(path).scenario
 
@@ -303,7 +303,7 @@ def validated_domains(validated: Path | None = None) -> tuple[list[dict[str, Any
             notes.append(f"{name}: not a line test (10.2), not a validated case")
             continue
         if "input_sha256" in data:
-            from ocl_sim.run.pipeline import input_sha256
+            from ocl_sim.spec.files import input_sha256
 
             if data["input_sha256"] != input_sha256(sc):
                 notes.append(

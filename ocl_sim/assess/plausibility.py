@@ -3,7 +3,7 @@
 Three kinds of rule, each derived below from the physics of the model or from the standard
 (IEC 63453 / EN 50318:2018, cited by clause), none from a measured result:
 
-* **Errors** (:func:`plausibility_problems`; run by :func:`ocl_sim.spec.rules.scenario_problems`,
+* **Errors** (:func:`plausibility_problems`; run by :func:`ocl_sim.assess.inputs.validate_document`,
   so by ``ocl validate`` and before every run; exit status 2 with ``file:line:col: field:``):
   cases that cannot give a meaningful result — a speed at or above the contact wire's wave speed
   (:func:`speed_problems`), a time step that cannot carry the 0–20 Hz range, the filter or the
@@ -629,7 +629,7 @@ def memory_problems(sc: Scenario, available_bytes: int | None = None) -> list[Pr
 def plausibility_problems(sc: Scenario) -> list[Problem]:
     """Every plausibility error of a scenario (speed, time step, forces, memory), in that order.
 
-    Run by :func:`ocl_sim.spec.rules.scenario_problems` once the other cross-field rules hold.
+    Run by :func:`ocl_sim.assess.inputs.validate_document` once the cross-field rules hold.
     """
     out = speed_problems(sc) + time_step_problems(sc) + contact_force_problems(sc)
     if not out:  # the estimate assumes a runnable time step and speed

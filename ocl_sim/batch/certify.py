@@ -108,7 +108,7 @@ def plan_cases(paths: Sequence[Path]) -> list[Case]:
     ScenarioError
         If a file does not load (nothing is run then).
     """
-    from ocl_sim.spec.files import load_scenario
+    from ocl_sim.assess.inputs import load_scenario
 
     cases: list[Case] = []
     statics: set[tuple[str, str]] = set()
@@ -184,8 +184,8 @@ def run_case(case: Case, output_dir: str) -> dict[str, Any]:
     Never raises for a model or solver problem: the entry then has ``verdict: "error"`` and
     the message.
     """
+    from ocl_sim.assess.inputs import load_scenario
     from ocl_sim.errors import OclError
-    from ocl_sim.spec.files import load_scenario
 
     t0 = time.perf_counter()
     out = Path(output_dir)
@@ -236,7 +236,7 @@ def run_case(case: Case, output_dir: str) -> dict[str, Any]:
                 },
                 report=str((folder / "static.html").relative_to(out)),
             )
-            from ocl_sim.run.pipeline import input_sha256
+            from ocl_sim.spec.files import input_sha256
 
             entry["input_sha256"] = input_sha256(sc)
         else:
@@ -387,7 +387,7 @@ def _inputs(cases: list[dict]) -> dict[str, Any]:
 
 def render_certificate_html(cert: dict[str, Any]) -> str:
     """Render ``certificate.html`` from the certificate data."""
-    from ocl_sim.report.run import environment
+    from ocl_sim.report.templating import environment
 
     return environment().get_template("certificate.html").render(cert=cert)
 

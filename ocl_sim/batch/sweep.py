@@ -44,8 +44,9 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 
 from ocl_sim import __version__
+from ocl_sim.assess.inputs import validate_document
 from ocl_sim.errors import OclError, ScenarioError
-from ocl_sim.spec.files import LoadedScenario, resolved_dict, resolved_yaml, validate_document
+from ocl_sim.spec.files import LoadedScenario, resolved_dict, resolved_yaml
 from ocl_sim.spec.loader import (
     LoadedDocument,
     Loc,
@@ -915,15 +916,9 @@ def render_index(sweep: Sweep, rows: list[dict[str, Any]], columns: list[str]) -
     """``index.html``: the summary table and the metric plots."""
     import datetime as dt
 
-    import jinja2
+    from ocl_sim.report.templating import environment
 
-    from ocl_sim.paths import templates_dir
-
-    env = jinja2.Environment(
-        loader=jinja2.FileSystemLoader(templates_dir()),
-        autoescape=jinja2.select_autoescape(["html"]),
-        undefined=jinja2.StrictUndefined,
-    )
+    env = environment()
 
     def fmt(value: Any) -> str:
         if _number(value):
@@ -1076,7 +1071,7 @@ def batch_command(
     OclError
         Bad input: no scenario found, an invalid scenario, two scenarios of one name.
     """
-    from ocl_sim.spec.files import load_scenario
+    from ocl_sim.assess.inputs import load_scenario
 
     files = scenario_files(paths)
     if not files:

@@ -20,11 +20,11 @@ import subprocess
 import sys
 from typing import Any
 
-import jinja2
 import numpy as np
 
 from ocl_sim import __version__
-from ocl_sim.paths import checkout_root, templates_dir
+from ocl_sim.paths import checkout_root
+from ocl_sim.report.templating import environment
 
 __all__ = [
     "LIBRARIES",
@@ -149,32 +149,6 @@ def now_utc() -> str:
 
 
 # -- templates ---------------------------------------------------------------------------------
-def _fmt(value: Any, spec: str = "%.2f") -> str:
-    """Format a number; non-finite or missing values as an en dash."""
-    if value is None:
-        return "–"
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        return str(value)
-    if not np.isfinite(v):
-        return "–"
-    return spec % v
-
-
-def environment() -> jinja2.Environment:
-    """The Jinja2 environment of the report and certificate templates."""
-    env = jinja2.Environment(
-        loader=jinja2.FileSystemLoader(templates_dir()),
-        autoescape=jinja2.select_autoescape(["html"]),
-        undefined=jinja2.StrictUndefined,
-        trim_blocks=True,
-        lstrip_blocks=True,
-    )
-    env.filters["num"] = _fmt
-    return env
-
-
 # -- data for the plots ------------------------------------------------------------------------
 def _decimate(x: np.ndarray, *ys: np.ndarray, n_max: int = MAX_PLOT_POINTS):
     """Min/max decimation of curves sharing ``x`` to about ``n_max`` points (peaks kept)."""

@@ -4,20 +4,10 @@ import datetime as dt
 import json
 from pathlib import Path
 
-import jinja2
-
 from ocl_sim import __version__
-from ocl_sim.paths import templates_dir
 from ocl_sim.report.plots import elasticity_svg
+from ocl_sim.report.templating import environment
 from ocl_sim.results.atomic import atomic_folder
-
-
-def _environment() -> jinja2.Environment:
-    return jinja2.Environment(
-        loader=jinja2.FileSystemLoader(templates_dir()),
-        autoescape=jinja2.select_autoescape(["html"]),
-        undefined=jinja2.StrictUndefined,
-    )
 
 
 def render_static_html(result: dict, table: str | None) -> str:
@@ -27,7 +17,7 @@ def render_static_html(result: dict, table: str | None) -> str:
     ]
     plot = elasticity_svg(result["elasticity_curve"], result["points"], references or None)
     return (
-        _environment()
+        environment()
         .get_template("static.html")
         .render(
             result=result,

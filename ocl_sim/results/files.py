@@ -629,9 +629,9 @@ def read_run_folder(folder: Path, series: bool = True) -> RunFolder:
     """
     import io
 
+    from ocl_sim.assess.inputs import load_scenario
     from ocl_sim.errors import ScenarioError
-    from ocl_sim.run.pipeline import input_sha256
-    from ocl_sim.spec.files import load_scenario
+    from ocl_sim.spec.files import input_sha256
 
     folder = Path(folder)
     rerun = f"run the scenario again (ocl run {folder / 'scenario.resolved.yaml'})"

@@ -8,7 +8,6 @@ decides and why is documented in ``docs/dynamic.md`` (start positions, run-in, m
 
 from __future__ import annotations
 
-import hashlib
 import sys
 import time
 from collections.abc import Callable, Sequence
@@ -39,7 +38,7 @@ from ocl_sim.results.files import TimeSeries, write_manifest, write_summary, wri
 from ocl_sim.solve.banded import ColumnCacheFullError
 from ocl_sim.solve.dynamic import DynamicSettings, PantographInput, Simulation, simulate
 from ocl_sim.solve.equilibrium import Equilibrium, solve_equilibrium
-from ocl_sim.spec.files import LoadedScenario, resolved_yaml
+from ocl_sim.spec.files import LoadedScenario, input_sha256, resolved_yaml
 from ocl_sim.spec.scenario import Scenario
 
 __all__ = [
@@ -1049,7 +1048,7 @@ def run_scenario(loaded: LoadedScenario, output_dir: Path, progress: bool = True
         write_summary(summary, work / "summary.json")
         write_timeseries(series, work / "timeseries.h5")
         (work / "report.txt").write_text(report_text(summary), encoding="utf-8")
-        from ocl_sim.report.run import render_run_report  # the HTML report (docs/report.md)
+        from ocl_sim.report.run import render_run_report
 
         (work / "report.html").write_text(
             render_run_report(loaded, prep, summary, series), encoding="utf-8"
@@ -1057,11 +1056,6 @@ def run_scenario(loaded: LoadedScenario, output_dir: Path, progress: bool = True
         # last: the SHA-256 of the files above, which ocl report checks (docs/results.md)
         write_manifest(work)
     return RunResult(folder, summary, series, sim, passes, forces)
-
-
-def input_sha256(scenario: Scenario) -> str:
-    """SHA-256 of the resolved scenario YAML: what defines the run, whatever the file layout."""
-    return hashlib.sha256(resolved_yaml(scenario).encode("utf-8")).hexdigest()
 
 
 def equilibrium_summary(eq: Equilibrium) -> dict[str, Any]:

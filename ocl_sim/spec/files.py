@@ -1,8 +1,10 @@
-"""Read a scenario file into a validated :class:`~ocl_sim.spec.scenario.Scenario`; write it back.
+"""Read a scenario file into a consistent :class:`~ocl_sim.spec.scenario.Scenario`; write it back.
 
-Loading runs three stages and stops at the first that fails, with one line per problem:
+Reading runs three stages and stops at the first that fails, with one line per problem:
 YAML syntax and includes (:mod:`ocl_sim.spec.loader`), the schema (pydantic), then the
-cross-field rules (:mod:`ocl_sim.spec.rules`).
+cross-field rules (:mod:`ocl_sim.spec.rules`). The fourth stage, physical plausibility, needs
+computed quantities and lives in :mod:`ocl_sim.assess.inputs`, whose ``load_scenario`` is what
+every command uses; the functions here are its spec-only part.
 """
 
 import hashlib
@@ -14,7 +16,7 @@ from pydantic import ValidationError
 
 from ocl_sim.errors import ScenarioError
 from ocl_sim.spec.catenary import CatenarySpec
-from ocl_sim.spec.kinds import KINDS, kind_of_file
+from ocl_sim.spec.kinds import KINDS
 from ocl_sim.spec.loader import (
     LoadedDocument,
     format_loc,
@@ -40,8 +42,8 @@ class LoadedScenario:
         return {str(p): hashlib.sha256(p.read_bytes()).hexdigest() for p in self.files}
 
 
-def validate_document(doc: LoadedDocument) -> Scenario:
-    """Validate loaded YAML data as a scenario.
+def check_document(doc: LoadedDocument) -> Scenario:
+    """Validate loaded YAML data as a scenario: schema and consistency (no plausibility).
 
     Raises
     ------
@@ -56,45 +58,23 @@ def validate_document(doc: LoadedDocument) -> Scenario:
         raise ScenarioError(validation_messages(exc, doc)) from None
     problems = scenario_problems(scenario)
     if problems:
-        raise ScenarioError(_rule_lines(doc, problems))
+        raise ScenarioError(rule_lines(doc, problems))
     return scenario
 
 
-def _rule_lines(doc: LoadedDocument, problems) -> list[str]:
+def rule_lines(doc: LoadedDocument, problems) -> list[str]:
     """One located line per cross-field problem (names quoted from the file kept on one line)."""
     return [f"{doc.mark(loc)}: {format_loc(loc)}: {one_line(msg)}" for loc, msg in problems]
 
 
-def load_scenario(path: str | Path) -> LoadedScenario:
-    """Load, resolve and validate a scenario file.
-
-    Parameters
-    ----------
-    path
-        The scenario YAML file.
-
-    Returns
-    -------
-    LoadedScenario
-        The frozen scenario with the list of files it was assembled from.
-    """
-    doc = load_document(path)
-    scenario = validate_document(doc)
-    return LoadedScenario(scenario=scenario, path=Path(path).resolve(), files=tuple(doc.files))
-
-
-def validate_file(path: str | Path) -> str:
-    """Validate a scenario or component file as the kind it declares; return that kind.
+def check_component_file(path: str | Path, kind: str) -> None:
+    """Validate a component file (catenary, pantograph, …) as ``kind``.
 
     Raises
     ------
     ScenarioError
         With one ``file:line:col: field.path: message`` line per problem.
     """
-    kind = kind_of_file(Path(path))
-    if kind == "scenario":
-        load_scenario(path)
-        return kind
     doc = load_document(path)
     if not isinstance(doc.data, dict):
         raise ScenarioError(f"{doc.mark(())}: (document): expected a mapping of {kind} fields")
@@ -105,8 +85,7 @@ def validate_file(path: str | Path) -> str:
     if isinstance(model, CatenarySpec):
         problems = list(catenary_problems(model, base=()))
         if problems:
-            raise ScenarioError(_rule_lines(doc, problems))
-    return kind
+            raise ScenarioError(rule_lines(doc, problems))
 
 
 def resolved_dict(scenario: Scenario) -> dict:
@@ -123,3 +102,8 @@ def resolved_yaml(scenario: Scenario) -> str:
         default_flow_style=None,
         width=100,
     )
+
+
+def input_sha256(scenario: Scenario) -> str:
+    """SHA-256 of the resolved scenario YAML: what defines the run, whatever the file layout."""
+    return hashlib.sha256(resolved_yaml(scenario).encode("utf-8")).hexdigest()

@@ -4,7 +4,7 @@ Each rule returns ``(location, message)`` pairs so that errors point at the offe
 The rules here check consistency (references exist, positions lie inside spans, spans add up);
 they compute nothing that the model needs. A consistent scenario is then checked for physical
 plausibility (:mod:`ocl_sim.assess.plausibility`: speed, time step, forces, memory), with the same
-located messages.
+located messages, by :mod:`ocl_sim.assess.inputs` — the spec never computes.
 """
 
 from collections.abc import Iterator
@@ -183,10 +183,10 @@ def line_extent_m(cat: CatenarySpec) -> tuple[float, float]:
 def scenario_problems(sc: Scenario) -> list[Problem]:
     """Every cross-field problem of a scenario, in document order.
 
-    Once the scenario is consistent, the physical plausibility rules of
-    :func:`ocl_sim.assess.plausibility.plausibility_problems` (speed against the wave speed,
-    time step
-    against the frequency range, filter and speed, contact forces, memory) are checked too.
+    Consistency only: the physical plausibility of a consistent scenario (speed against the wave
+    speed, time step against the frequency range, filter and speed, contact forces, memory) needs
+    computed quantities and is judged one stage later, by
+    :func:`ocl_sim.assess.inputs.validate_document`.
     """
     problems = list(catenary_problems(sc.catenary))
     cat = sc.catenary
@@ -296,8 +296,4 @@ def scenario_problems(sc: Scenario) -> list[Problem]:
                 )
     if sc.solver.integrator != "hht" and sc.solver.hht_alpha != 0.0:
         problems.append((("solver", "hht_alpha"), "hht_alpha is only used with integrator: hht"))
-    if not problems:
-        from ocl_sim.assess.plausibility import plausibility_problems  # imports this module
-
-        problems += plausibility_problems(sc)
     return problems

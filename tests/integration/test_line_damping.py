@@ -5,10 +5,10 @@ import numpy as np
 import pytest
 import scipy.sparse.linalg as sla
 
+from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.paths import scenarios_dir
 from ocl_sim.run import pipeline as pl
 from ocl_sim.solve.dynamic import LineSystem
-from ocl_sim.spec.files import load_scenario
 from ocl_sim.standards.tables import rayleigh_damping
 
 

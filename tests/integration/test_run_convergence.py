@@ -4,9 +4,9 @@ line by ten spans each change the clause-9 values by less than 2 % (issue 4 item
 
 import pytest
 
+from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.paths import scenarios_dir
 from ocl_sim.run import pipeline as pl
-from ocl_sim.spec.files import load_scenario
 
 #: The discretisation criterion: relative change of every σ [-].
 SIGMA_RTOL = 0.02

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
+from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.assess.static_check import run_static_check
-from ocl_sim.spec.files import load_scenario
 from ocl_sim.standards.tables import static_reference
 
 SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"

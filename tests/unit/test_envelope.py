@@ -14,9 +14,10 @@ from ocl_sim.assess.envelope import (
     validated_domains,
     within_domain,
 )
+from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.cli import app
 from ocl_sim.paths import scenarios_dir
-from ocl_sim.spec.files import load_scenario, resolved_yaml
+from ocl_sim.spec.files import resolved_yaml
 
 
 def _facts(**kw):

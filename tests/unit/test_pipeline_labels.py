@@ -1,8 +1,8 @@
 """Mast labels carried into the uplift checks of Table B.47 (M13, M14) and B.40."""
 
+from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.paths import scenarios_dir
 from ocl_sim.run.pipeline import _assess_line_test, _labelled_uplift_mm, support_labels
-from ocl_sim.spec.files import load_scenario
 
 
 def test_annexB2_labels_reach_the_support_names():

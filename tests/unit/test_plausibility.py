@@ -12,11 +12,11 @@ import numpy as np
 import pytest
 
 from ocl_sim.assess import plausibility as pz
+from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.errors import ScenarioError
 from ocl_sim.model.compile import compile_model
 from ocl_sim.paths import scenarios_dir
 from ocl_sim.run import pipeline as pl
-from ocl_sim.spec.files import load_scenario
 from ocl_sim.spec.rules import scenario_problems
 
 SHIPPED = sorted(p.stem for p in scenarios_dir().glob("*.yaml"))

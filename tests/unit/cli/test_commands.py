@@ -7,8 +7,9 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
+from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.cli import app
-from ocl_sim.spec.files import load_scenario, resolved_yaml
+from ocl_sim.spec.files import resolved_yaml
 from ocl_sim.spec.kinds import KINDS, schema_filename
 from ocl_sim.spec.schema_export import schema_text
 

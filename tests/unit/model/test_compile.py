@@ -5,11 +5,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.errors import ModelError
 from ocl_sim.model.compile import UNIFORM_TENSION_LENGTH, compile_model, dropper_rows
 from ocl_sim.solve.equilibrium import solve_equilibrium
 from ocl_sim.spec.catenary import DropperTableSpec
-from ocl_sim.spec.files import load_scenario
 
 SCENARIOS = Path(__file__).resolve().parents[3] / "scenarios"
 

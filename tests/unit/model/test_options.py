@@ -5,9 +5,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.model.compile import equivalent_radius_m
 from ocl_sim.run.pipeline import prepare
-from ocl_sim.spec.files import load_scenario
 
 ROOT = Path(__file__).resolve().parents[3]
 

@@ -70,8 +70,8 @@ def test_rest_inclination_is_moment_equilibrium():
 
 
 def _annexA_id1():
+    from ocl_sim.assess.inputs import load_scenario
     from ocl_sim.paths import scenarios_dir
-    from ocl_sim.spec.files import load_scenario
 
     return load_scenario(scenarios_dir() / "annexA_id1.yaml").scenario
 

@@ -97,9 +97,10 @@ def test_checks_cite_the_table_and_state_every_result(html, summary):
 
 
 def _checks_block(short_run, summary):
+    from ocl_sim.assess.inputs import load_scenario
     from ocl_sim.model.compile import compile_model
-    from ocl_sim.report.run import environment, report_context
-    from ocl_sim.spec.files import load_scenario
+    from ocl_sim.report.run import report_context
+    from ocl_sim.report.templating import environment
 
     scenario = load_scenario(short_run.folder / "scenario.resolved.yaml").scenario
     ctx = report_context(summary, short_run.series, scenario, compile_model(scenario))
@@ -158,9 +159,10 @@ def test_statistics_table_has_skewness_kurtosis_and_bands(html, summary):
 
 def test_a_run_without_checks_is_not_assessed(short_run, short_scenario_factory, tmp_path):
     """A line-test target without comparisons yet: grey NOT ASSESSED, never a pass."""
+    from ocl_sim.assess.inputs import load_scenario
     from ocl_sim.model.compile import compile_model
-    from ocl_sim.report.run import environment, report_context
-    from ocl_sim.spec.files import load_scenario
+    from ocl_sim.report.run import report_context
+    from ocl_sim.report.templating import environment
 
     text = short_scenario_factory("short_lt").replace(
         "dynamic: {kind: reference_model, combination_id: 1}",

@@ -2,8 +2,9 @@
 
 import numpy as np
 
+from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.report import run as report
-from ocl_sim.spec.files import load_scenario
+from ocl_sim.report.templating import number
 
 
 def test_amplitude_spectrum_of_a_sine():
@@ -44,9 +45,9 @@ def test_tool_identity():
 
 
 def test_number_filter():
-    assert report._fmt(float("nan")) == "–"
-    assert report._fmt(None) == "–"
-    assert report._fmt(1.234, "%.1f") == "1.2"
+    assert number(float("nan")) == "–"
+    assert number(None) == "–"
+    assert number(1.234, "%.1f") == "1.2"
 
 
 def test_elasticity_without_a_static_table(tmp_path, short_scenario_factory):

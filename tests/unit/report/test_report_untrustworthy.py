@@ -1,7 +1,7 @@
 """report.html shows an ``untrustworthy`` verdict with its reasons (issue 13, item 2)."""
 
+from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.run import pipeline as pl
-from ocl_sim.spec.files import load_scenario
 
 
 def test_a_real_short_run_is_trustworthy(short_run):

@@ -20,8 +20,8 @@ import numpy as np
 import pytest
 import yaml
 
+from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.errors import ScenarioError
-from ocl_sim.spec.files import load_scenario
 
 ROOT = Path(__file__).resolve().parents[3]
 SCENARIO = ROOT / "scenarios" / "annexB1.yaml"

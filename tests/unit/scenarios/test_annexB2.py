@@ -23,8 +23,8 @@ import pytest
 import yaml
 
 import ocl_sim
+from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.errors import ScenarioError
-from ocl_sim.spec.files import load_scenario
 
 ROOT = Path(__file__).resolve().parents[3]
 SCENARIO = ROOT / "scenarios" / "annexB2.yaml"

@@ -8,8 +8,9 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.errors import ScenarioError
-from ocl_sim.spec.files import load_scenario, resolved_dict
+from ocl_sim.spec.files import resolved_dict
 
 ROOT = Path(__file__).resolve().parents[3]
 BASES = [load_scenario(p).scenario for p in sorted((ROOT / "scenarios").glob("annexA_id*.yaml"))]

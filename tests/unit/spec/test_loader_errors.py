@@ -8,9 +8,9 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
+from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.cli import app
 from ocl_sim.errors import ScenarioError
-from ocl_sim.spec.files import load_scenario
 
 runner = CliRunner()
 LINE = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<col>\d+): (?P<path>\S+): (?P<msg>.+)$")

@@ -7,9 +7,9 @@ from pathlib import Path
 
 import pytest
 
+from ocl_sim.assess.inputs import load_scenario, validate_file
 from ocl_sim.errors import ScenarioError
 from ocl_sim.spec import loader
-from ocl_sim.spec.files import load_scenario, validate_file
 from ocl_sim.spec.loader import load_document
 
 LINE = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<col>\d+): (?P<path>\S+): (?P<msg>.+)$")
