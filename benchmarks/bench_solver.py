@@ -43,7 +43,7 @@ def main(argv: list[str] | None = None) -> int:
     from dataclasses import replace
 
     from ocl_sim.assess.inputs import load_scenario
-    from ocl_sim.run import pipeline as pl
+    from ocl_sim.run.prepare import prepare, simulate_scenario
 
     sc = load_scenario(args.scenario).scenario
     if args.length_factor != 1:
@@ -54,11 +54,11 @@ def main(argv: list[str] | None = None) -> int:
             update={"uniform": u.model_copy(update={"n_spans": u.n_spans * args.length_factor})}
         )
         sc = sc.model_copy(update={"catenary": cat})
-    prep = pl.prepare(sc)
+    prep = prepare(sc)
     if args.duration_s is not None:
         prep.plan = replace(prep.plan, duration_s=args.duration_s)
     t0 = time.perf_counter()
-    sim = pl.simulate_scenario(prep, keep_system=True)
+    sim = simulate_scenario(prep, keep_system=True)
     wall = time.perf_counter() - t0
     factor = sim.factor
     rng = np.random.default_rng(0)

@@ -12,8 +12,9 @@ Issue 12, item 3b (docs/validation.md, 2.2a)::
     python benchmarks/contact_loss_convergence.py table /tmp/closs --compact
 
 ``run``: the scenario with the shipped defaults, the uplift corrected for the mean force as
-``ocl run`` does (:data:`~ocl_sim.run.pipeline.MEAN_FORCE_TOLERANCE_N`, at most
-:data:`~ocl_sim.run.pipeline.MAX_MEAN_FORCE_PASSES` passes), then each variant of
+``ocl run`` does (:func:`~ocl_sim.run.mean_force.simulate_to_mean_force`,
+:data:`~ocl_sim.run.mean_force.MEAN_FORCE_TOLERANCE_N`, at most
+:data:`~ocl_sim.run.mean_force.MAX_MEAN_FORCE_PASSES` passes), then each variant of
 :data:`DEFAULT_VARIANTS` (or those of ``--variants``, any of :data:`VARIANTS`) with the *same*
 corrected uplift forces — one pass, no correction, so that only the time step or the contact
 stiffness changes. Each run writes ``OUT/<scenario>__<variant>.json``; an existing base file's
@@ -37,7 +38,6 @@ import argparse
 import json
 import math
 import sys
-import time
 from pathlib import Path
 from typing import Any
 
@@ -105,15 +105,6 @@ def _changed(scenario: Any, change: dict[str, float]) -> Any:
     return scenario.model_copy(update={"solver": scenario.solver.model_copy(update=change)})
 
 
-def _one_pass(prep: Any, scenario: Any, forces: list[float]) -> tuple[list[dict], Any, float]:
-    from ocl_sim.run.pipeline import postprocess, simulate_scenario
-
-    t0 = time.perf_counter()
-    sim = simulate_scenario(prep, forces)
-    results = postprocess(sim.series, scenario, prep.equilibrium.model, prep.plan)
-    return results, sim, time.perf_counter() - t0
-
-
 def _pantograph_record(
     scenario: Any, prep: Any, sim: Any, result: dict[str, Any], p: int
 ) -> dict[str, Any]:
@@ -157,12 +148,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     """Run the base case and the variants of one scenario (``run`` command)."""
     from ocl_sim.assess.inputs import load_scenario
     from ocl_sim.errors import ModelError, SolverError
-    from ocl_sim.run.pipeline import (
-        MAX_MEAN_FORCE_PASSES,
-        MEAN_FORCE_TOLERANCE_N,
-        prepare,
-        target_mean_forces_N,
-    )
+    from ocl_sim.run.mean_force import simulate_to_mean_force
+    from ocl_sim.run.prepare import prepare
 
     sc = load_scenario(args.scenario).scenario
     out = Path(args.out)
@@ -185,22 +172,17 @@ def cmd_run(args: argparse.Namespace) -> int:
         scen = _changed(sc, change)
         try:
             prep = prepare(scen)
-            targets = target_mean_forces_N(scen)
-            forces = list(targets if name == "base" else base_forces)
-            walls = []
-            for npass in range(1, (MAX_MEAN_FORCE_PASSES if name == "base" else 1) + 1):
-                results, sim, wall = _one_pass(prep, scen, forces)
-                walls.append(wall)
-                miss = [tg - r["mean_N"] for tg, r in zip(targets, results, strict=True)]
-                if name != "base" or max(abs(m) for m in miss) <= MEAN_FORCE_TOLERANCE_N:
-                    break
-                if npass == MAX_MEAN_FORCE_PASSES:
-                    break
-                forces = [f + m for f, m in zip(forces, miss, strict=True)]
+            # the base case as ocl run; a variant: one pass with the base's corrected uplift
+            run = (
+                simulate_to_mean_force(prep)
+                if name == "base"
+                else simulate_to_mean_force(prep, base_forces, max_passes=1)
+            )
         except (ModelError, SolverError) as exc:
             target.write_text(json.dumps({"scenario": sc.name, "variant": name, "error": str(exc)}))
             print(f"{sc.name} {name}: cannot run: {exc}", flush=True)
             continue
+        results, sim, forces, walls = run.results, run.simulation, run.forces_N, run.wall_s
         if name == "base":
             base_forces = forces
         rec = {

@@ -4,11 +4,12 @@
     python benchmarks/sensitivity.py table /tmp/sens            # Markdown table of all runs
 
 ``run``: the scenario with the shipped defaults (uplift corrected for F_m as ``ocl run`` does,
-at most 3 passes), then each variant of :data:`VARIANTS` that applies to it — one solver
-setting changed, nothing else — started from the baseline's corrected uplift; a variant gets
-one further corrected pass only if its mean force then misses the target by more than
-:data:`REPASS_N`. Each run writes ``OUT/<scenario>__<variant>.json`` with every check of
-:func:`ocl_sim.run.pipeline.assess` (Tables A.6–A.8, or B.40/B.47 with Table 2).
+:func:`ocl_sim.run.mean_force.simulate_to_mean_force`, at most 3 passes), then each variant of
+:data:`VARIANTS` that applies to it — one solver setting changed, nothing else — started from
+the baseline's corrected uplift; a variant gets one further corrected pass only if its mean
+force then misses the target by more than :data:`REPASS_N`. Each run writes
+``OUT/<scenario>__<variant>.json`` with every check of :func:`ocl_sim.assess.checks.assess`
+(Tables A.6–A.8, or B.40/B.47 with Table 2).
 
 ``table``: for every quantity, the baseline value and each variant's change, and the number of
 checks passed. ``cases``: per case the baseline (or ``--variant``) against its ranges.
@@ -50,25 +51,14 @@ REPASS_N = 0.5
 
 
 def _run_one(scenario, forces, max_passes, repass_n):
-    from ocl_sim.run.pipeline import (
-        assess,
-        postprocess,
-        prepare,
-        simulate_scenario,
-        target_mean_forces_N,
-    )
+    from ocl_sim.assess.checks import assess
+    from ocl_sim.run.mean_force import simulate_to_mean_force
+    from ocl_sim.run.prepare import prepare
 
-    prep = prepare(scenario)
-    targets = target_mean_forces_N(scenario)
-    forces = list(targets if forces is None else forces)
-    for npass in range(1, max_passes + 1):
-        sim = simulate_scenario(prep, forces)
-        results = postprocess(sim.series, scenario, prep.equilibrium.model, prep.plan)
-        miss = [t - r["mean_N"] for t, r in zip(targets, results, strict=True)]
-        if max(abs(m) for m in miss) <= repass_n or npass == max_passes:
-            break
-        forces = [f + m for f, m in zip(forces, miss, strict=True)]
-    return assess(results, scenario), results, forces, npass
+    run = simulate_to_mean_force(
+        prepare(scenario), forces, tolerance_N=repass_n, max_passes=max_passes
+    )
+    return assess(run.results, scenario), run.results, run.forces_N, run.passes
 
 
 def _changed(sc, change: dict):
@@ -107,10 +97,13 @@ def cmd_run(args) -> int:
         scen = _changed(sc, change)
         t0 = time.perf_counter()
         from ocl_sim.errors import ModelError, SolverError
+        from ocl_sim.run.mean_force import MAX_MEAN_FORCE_PASSES, MEAN_FORCE_TOLERANCE_N
 
         try:
             if name == "base":
-                checks, results, forces, npass = _run_one(scen, None, 3, 0.2)
+                checks, results, forces, npass = _run_one(
+                    scen, None, MAX_MEAN_FORCE_PASSES, MEAN_FORCE_TOLERANCE_N
+                )
                 base_forces = forces
             else:
                 checks, results, forces, npass = _run_one(scen, base_forces, 2, REPASS_N)

@@ -2,16 +2,25 @@
 
 Exit status: 0 success (every check passed), 1 a check failed, 2 bad input, 3 solver failure
 or untrustworthy results (verdict "untrustworthy": written, but they neither pass nor fail).
+
+Each command imports the stage it calls when it runs — the one place in the package where
+imports sit inside functions (docs/architecture.md): loading every stage up front (scipy.signal,
+matplotlib, …) made ``ocl --help`` take 1.9 s instead of 0.2 s and ``ocl validate`` pay for
+plotting libraries it never uses.
 """
 
+from collections.abc import Callable
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, NoReturn, TypeVar
 
 import typer
+import yaml
 
 from ocl_sim import __version__
 from ocl_sim.errors import OclError, ScenarioError
 from ocl_sim.paths import scenarios_dir
+
+T = TypeVar("T")
 
 app = typer.Typer(
     name="ocl",
@@ -23,21 +32,23 @@ app = typer.Typer(
 )
 
 
-def _fail(error: OclError) -> None:
-    """Print an error's lines to stderr and exit with its status."""
+def _print_error(error: OclError) -> None:
     for line in str(error).splitlines():
         typer.echo(line, err=True)
+
+
+def _fail(error: OclError) -> NoReturn:
+    """Print an error's lines to stderr and exit with its status."""
+    _print_error(error)
     raise typer.Exit(error.exit_code)
 
 
-def _yaml_files(paths: list[Path]) -> list[Path]:
-    files: list[Path] = []
-    for path in paths:
-        if path.is_dir():
-            files.extend(sorted(p for p in path.rglob("*.y*ml") if p.suffix in {".yaml", ".yml"}))
-        else:
-            files.append(path)
-    return files
+def _call(fn: Callable[..., T], *args, **kwargs) -> T:
+    """``fn(*args, **kwargs)``; an :class:`OclError` it raises is printed, and exits."""
+    try:
+        return fn(*args, **kwargs)
+    except OclError as exc:
+        _fail(exc)
 
 
 @app.callback(invoke_without_command=True)
@@ -59,8 +70,9 @@ def validate(
     Folders are searched for *.yaml files; a component names its kind in its schema comment.
     """
     from ocl_sim.assess.inputs import validate_file
+    from ocl_sim.batch.cases import yaml_files
 
-    files = _yaml_files(paths)
+    files = yaml_files(paths)
     if not files:
         _fail(ScenarioError(f"{' '.join(map(str, paths))}: no YAML files found"))
     errors: list[str] = []
@@ -86,11 +98,7 @@ def show(
     from ocl_sim.assess.inputs import load_scenario
     from ocl_sim.spec.files import resolved_yaml
 
-    try:
-        loaded = load_scenario(scenario)
-    except OclError as exc:
-        _fail(exc)
-    typer.echo(resolved_yaml(loaded.scenario), nl=False)
+    typer.echo(resolved_yaml(_call(load_scenario, scenario).scenario), nl=False)
 
 
 @app.command()
@@ -109,8 +117,6 @@ def schema(
 @app.command(name="list")
 def list_scenarios() -> None:
     """List the scenarios shipped with the tool."""
-    import yaml
-
     root = scenarios_dir()
     for path in sorted(root.glob("*.yaml")):
         try:
@@ -136,11 +142,8 @@ def compile_(
     from ocl_sim.model.compile import compile_model
     from ocl_sim.model.summary import model_summary
 
-    try:
-        loaded = load_scenario(scenario)
-        model = compile_model(loaded.scenario)
-    except OclError as exc:
-        _fail(exc)
+    loaded = _call(load_scenario, scenario)
+    model = _call(compile_model, loaded.scenario)
     typer.echo(f"{loaded.scenario.name}:")
     for line in model_summary(model, loaded.scenario).lines():
         typer.echo(f"  {line}")
@@ -163,12 +166,9 @@ def static(
     from ocl_sim.report.static import static_table_text, write_static_results
     from ocl_sim.results.atomic import check_output_folder
 
-    try:
-        loaded = load_scenario(scenario)
-        check_output_folder(output, [loaded.scenario.name])
-        result = run_static_check(loaded.scenario)
-    except OclError as exc:
-        _fail(exc)
+    loaded = _call(load_scenario, scenario)
+    _call(check_output_folder, output, [loaded.scenario.name])
+    result = _call(run_static_check, loaded.scenario)
     target = loaded.scenario.validation.static
     folder = write_static_results(result, target.table if target else None, output)
     typer.echo(static_table_text(result))
@@ -217,104 +217,10 @@ def run(
     the run's uplift, printed as a table and written to convergence.json; verdict and exit
     status stay those of the run (docs/results.md).
     """
-    from ocl_sim.assess.inputs import load_scenario
-    from ocl_sim.run.pipeline import (
-        check_counts,
-        run_scenario,
-        shown_decimals,
-        verdict,
-        with_strict,
-    )
+    from ocl_sim.batch.commands import run_command
 
-    if jobs is not None or executor != "local" or address or any(p.is_dir() for p in scenarios):
-        if check_convergence:
-            typer.echo(
-                "--check-convergence runs scenario files one after the other: not with a "
-                "folder, --jobs, --executor or --address",
-                err=True,
-            )
-            raise typer.Exit(2)
-        # batch mode (docs/sweeps.md): folders searched for scenarios, run in parallel, a
-        # failing scenario does not stop the others; exit status: the highest of the runs
-        from ocl_sim.batch.sweep import batch_command
-
-        try:
-            code = batch_command(scenarios, output, jobs, executor, address, quiet, typer.echo)
-        except OclError as exc:
-            _fail(exc)
-        raise typer.Exit(code)
-    from ocl_sim.batch.sweep import check_distinct_names
-    from ocl_sim.results.atomic import check_output_folder, clean_stale
-
-    loaded = []
-    for path in scenarios:
-        try:
-            loaded.append(load_scenario(path))
-        except OclError as exc:
-            _fail(exc)
-    try:  # before the first run: one results folder each, and a folder they can go into
-        check_distinct_names(loaded)
-        check_output_folder(output, [item.scenario.name for item in loaded])
-    except OclError as exc:
-        _fail(exc)
-    clean_stale(output)  # the hidden folders that killed runs left (never a live writer's)
-    codes = []
-    for item in loaded:
-        try:
-            result = run_scenario(item, output, progress=not quiet)
-        except OclError as exc:
-            _fail(exc)
-        summary = result.summary
-        failed = [c for c in summary["checks"] if not c["passed"]]
-        codes.append(result.exit_code)
-        counts = check_counts(summary["checks"])
-        n, n_pass, n_strict = (
-            counts["checks_total"],
-            counts["checks_passed"],
-            counts["checks_passed_strict"],
-        )
-        both = (
-            f"{n_pass}/{n} checks passed at printed precision, {n_strict}/{n} strictly; "
-            f"strict verdict: {verdict(summary['checks'], strict=True)}"
-            if n_strict != n_pass
-            else f"{n_pass}/{n} checks passed"
-        )
-        typer.echo(f"{summary['scenario']}: {summary['verdict']} ({both})  -> {result.folder}")
-        for c in failed:
-            typer.echo(
-                f"  FAIL {c['quantity']} pantograph {c['pantograph']}: {c['value']:.2f} "
-                f"not in [{c['lower']:g}, {c['upper']:g}] ({c['clause']})"
-            )
-        for c in map(with_strict, summary["checks"]):
-            if c["passed"] and not c["passed_strict"]:
-                typer.echo(
-                    f"  ROUNDED {c['quantity']} pantograph {c['pantograph']}: {c['value']:.2f} "
-                    f"shows as {c['shown']:.{shown_decimals(c)}f}, within "
-                    f"[{c['lower']:g}, {c['upper']:g}] only at the precision the table prints "
-                    f"({c['clause']})"
-                )
-        for note in summary["run"].get("advisories", []):
-            typer.echo(f"  note: {note}")
-        for reason in summary.get("untrustworthy_reasons", []):
-            typer.echo(f"  UNTRUSTWORTHY {reason}")
-        if check_convergence:
-            _check_convergence(item, result, quiet)
-    raise typer.Exit(max(codes, default=0))
-
-
-def _check_convergence(item, result, quiet: bool) -> None:
-    """``ocl run --check-convergence``: reruns at Δt/2 and Δl/2 (ocl_sim.batch.convergence)."""
-    from ocl_sim.batch.convergence import (
-        check_convergence,
-        convergence_table_text,
-        write_convergence,
-    )
-
-    conv = check_convergence(
-        item.scenario, result.summary["pantographs"], result.forces_N, progress=not quiet
-    )
-    typer.echo(convergence_table_text(conv), nl=False)
-    typer.echo(f"  wrote {write_convergence(conv, result.folder)}")
+    args = (scenarios, output, quiet, jobs, executor, address, check_convergence, typer.echo)
+    raise typer.Exit(_call(run_command, *args))
 
 
 @app.command()
@@ -329,7 +235,7 @@ def report(
     written. Exit status 0, or 2 for a folder that is not a complete, unchanged run folder
     (one line per problem; nothing is written).
     """
-    from ocl_sim.report.rerender import rerender_report, verify_run_folder
+    from ocl_sim.run.rerender import rerender_report, verify_run_folder
 
     refused = []
     for run_dir in run_dirs:
@@ -338,16 +244,11 @@ def report(
         except OclError as exc:
             refused.append(exc)
     for exc in refused:
-        for line in str(exc).splitlines():
-            typer.echo(line, err=True)
+        _print_error(exc)
     if refused:
         raise typer.Exit(max(exc.exit_code for exc in refused))
     for run_dir in run_dirs:
-        try:
-            path = rerender_report(run_dir)
-        except OclError as exc:
-            _fail(exc)
-        typer.echo(f"wrote {path}")
+        typer.echo(f"wrote {_call(rerender_report, run_dir)}")
     raise typer.Exit(0)
 
 
@@ -380,13 +281,10 @@ def sweep(
     an interrupted sweep resumes. Exit status: 2 for a bad sweep file or case, else the highest
     of the cases (0 pass or no checks, 1 a check failed, 2 model error, 3 solver failure).
     """
-    from ocl_sim.batch.sweep import sweep_command
+    from ocl_sim.batch.commands import sweep_command
 
-    try:
-        code = sweep_command(file, output, jobs, executor, address, quiet, dry_run, typer.echo)
-    except OclError as exc:
-        _fail(exc)
-    raise typer.Exit(code)
+    args = (file, output, jobs, executor, address, quiet, dry_run, typer.echo)
+    raise typer.Exit(_call(sweep_command, *args))
 
 
 @app.command()
@@ -412,10 +310,7 @@ def certify(
     """
     from ocl_sim.batch.certify import write_certificate
 
-    try:
-        cert = write_certificate(scenarios or None, output, jobs=jobs, echo=typer.echo)
-    except OclError as exc:
-        _fail(exc)
+    cert = _call(write_certificate, scenarios or None, output, jobs=jobs, echo=typer.echo)
     n_pass = sum(1 for c in cert["cases"] if c["passed"])
     typer.echo(
         f"certificate: {cert['verdict'].upper()} ({n_pass}/{len(cert['cases'])} cases passed)"
@@ -448,19 +343,12 @@ def envelope(
     pantograph configuration, one vs several pantographs and the frequency range, and says why
     not where not. Exit status 0 within, 1 outside (also when nothing is validated), 2 bad input.
     """
-    from ocl_sim.assess.envelope import (
-        HOW_TO_VALIDATE,
-        assess_envelope,
-        scenario_facts,
-        validated_domains,
-    )
     from ocl_sim.assess.inputs import load_scenario
+    from ocl_sim.assess.validity import assess_envelope, scenario_facts
+    from ocl_sim.batch.envelope import HOW_TO_VALIDATE, validated_domains
 
-    try:
-        facts = scenario_facts(load_scenario(scenario).scenario)
-        domains, notes = validated_domains(validated)
-    except OclError as exc:
-        _fail(exc)
+    facts = _call(scenario_facts, _call(load_scenario, scenario).scenario)
+    domains, notes = _call(validated_domains, validated)
     for note in notes:
         typer.echo(note)
     res = assess_envelope(facts, domains)

@@ -15,7 +15,8 @@ from ocl_sim.assess.plausibility import plausibility_problems
 from ocl_sim.errors import ScenarioError
 from ocl_sim.spec.files import LoadedScenario, check_component_file, check_document, rule_lines
 from ocl_sim.spec.kinds import kind_of_file
-from ocl_sim.spec.loader import LoadedDocument, load_document
+from ocl_sim.spec.loader import load_document
+from ocl_sim.spec.locations import LoadedDocument
 from ocl_sim.spec.scenario import Scenario
 
 __all__ = ["load_scenario", "validate_document", "validate_file"]

@@ -3,7 +3,7 @@
 ``run_static_check(scenario)`` compiles the line, solves the initial equilibrium and the static
 uplift, and compares one span (the middle span of a uniform line, or the spans the scenario
 names) with a reference table (A.2, A.3, A.4 or B.46) using the tolerances of Table 1. Every
-number from the standard comes from :mod:`ocl_sim.standards.tables`.
+number from the standard comes from :mod:`ocl_sim.standards.static_tables`.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from ocl_sim.model.compile import compile_model
 from ocl_sim.solve.equilibrium import solve_equilibrium
 from ocl_sim.solve.static import SpanPoint, span_statics
 from ocl_sim.spec.scenario import Scenario
-from ocl_sim.standards.tables import (
+from ocl_sim.standards.static_tables import (
     StaticPoint,
     StaticSpan,
     elasticity_tolerance_mm_N,

@@ -12,14 +12,17 @@ of the base run.
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 from typing import Any
 
 from ocl_sim.errors import OclError
+from ocl_sim.report.text import TEXT_FIGURES
 from ocl_sim.results.atomic import write_text_atomic
-from ocl_sim.run.pipeline import TEXT_FIGURES
+from ocl_sim.results.summary import json_text
+from ocl_sim.run.postprocess import postprocess
+from ocl_sim.run.prepare import prepare, simulate_scenario
+from ocl_sim.run.progress import Progress
 from ocl_sim.spec.scenario import Scenario
 
 __all__ = [
@@ -130,8 +133,6 @@ def check_convergence(
         [{"name", "label", "time_step_s", "element_length_m", "advisories", "changes"}]}``; a
         variant that cannot run has ``"error"`` instead of ``"changes"``.
     """
-    from ocl_sim.run.pipeline import _Progress, postprocess, prepare, simulate_scenario
-
     variants = []
     for name, (label, setting) in CONVERGENCE_VARIANTS.items():
         sc = halved(scenario, setting)
@@ -141,7 +142,7 @@ def check_convergence(
             "time_step_s": float(sc.solver.time_step_s),
             "element_length_m": float(sc.solver.element_length_m),
         }
-        bar = _Progress(f"{scenario.name} {label}", progress)
+        bar = Progress(f"{scenario.name} {label}", progress)
         try:
             prep = prepare(sc)
             sim = simulate_scenario(prep, list(forces_N), progress=bar)
@@ -168,10 +169,8 @@ def check_convergence(
 
 def write_convergence(convergence: dict[str, Any], folder: Path) -> Path:
     """Write ``folder/convergence.json`` atomically (NaN as ``null``)."""
-    from ocl_sim.results.files import _finite, _json_default
-
     path = Path(folder) / "convergence.json"
-    text = json.dumps(_finite(convergence), indent=2, default=_json_default, allow_nan=False)
+    text = json_text(convergence)
     write_text_atomic(path, text + "\n")
     return path
 

@@ -15,7 +15,7 @@ for ever. :func:`die_with_parent`, the pools' initializer (``ocl sweep``, ``ocl 
 
 Either way the parent's pid is compared once more after arming, for a parent that died before.
 A worker killed this way leaves at most a hidden ``.tmp-*`` folder, which the next run into the
-same output folder removes (:func:`ocl_sim.results.atomic.clean_stale`).
+same output folder removes (:func:`ocl_sim.results.locks.clean_stale`).
 """
 
 from __future__ import annotations

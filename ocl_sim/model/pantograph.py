@@ -26,6 +26,9 @@ the static equilibrium under ``F_c = F_m`` leaves the roof spring unloaded. The 
 force of a run then differs from ``F_m`` by ``−k_{n−1} ⟨u_{n−1}⟩`` only, the roof stiffness
 times the mean dynamic offset of the lowest stage from its static working position (small
 for a linear line; :func:`mean_contact_force_N` evaluates it).
+
+The force laws of the chain's nonlinear connections (friction, bump stops) are in
+:mod:`ocl_sim.model.pantograph_laws`.
 """
 
 from __future__ import annotations
@@ -33,7 +36,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import NDArray
 from scipy import linalg
 
 from ocl_sim.spec.pantograph import PantographSpec
@@ -41,10 +44,7 @@ from ocl_sim.spec.pantograph import PantographSpec
 __all__ = [
     "BumpStop",
     "PantographChain",
-    "bump_stop_force_N",
     "connection_matrix",
-    "friction_force_N",
-    "friction_force_stick_N",
     "mean_contact_force_N",
     "natural_frequencies_Hz",
     "pantograph_chain",
@@ -56,7 +56,10 @@ __all__ = [
 
 @dataclass(frozen=True)
 class BumpStop:
-    """One-sided stop of connection ``connection`` (see :func:`bump_stop_force_N`)."""
+    """One-sided stop of connection ``connection``.
+
+    Its force law: :func:`~ocl_sim.model.pantograph_laws.bump_stop_force_N`.
+    """
 
     connection: int
     """Index of the connection (= of its upper stage) [-]."""
@@ -160,7 +163,7 @@ def pantograph_matrices(
     M, C, K : ndarray, shape (n, n)
         ``M = diag(m)`` [kg], ``C = Bᵀ diag(c) B`` [N·s/m], ``K = Bᵀ diag(k) B`` [N/m]; DOF 0
         is the head, upwards positive. Friction and bump stops are not in them
-        (:func:`friction_force_N`, :func:`bump_stop_force_N`).
+        (:mod:`ocl_sim.model.pantograph_laws`).
     """
     chain = pantograph_chain(spec)
     B = connection_matrix(chain.n_dof)
@@ -326,102 +329,3 @@ def natural_frequencies_Hz(
         K[0, 0] += contact_stiffness_N_m
     omega2 = linalg.eigh(K, M, eigvals_only=True)
     return np.sqrt(np.clip(omega2, 0.0, None)) / (2.0 * np.pi)
-
-
-def friction_force_N(
-    relative_velocity_m_s: ArrayLike,
-    friction_N: ArrayLike,
-    *,
-    regularisation_velocity_m_s: float,
-) -> NDArray[np.float64]:
-    """Regularised Coulomb friction of a connection, acting on its upper stage [N].
-
-    ``f = −F_f tanh(v/v_ε)``: a smooth, single-valued approximation of the set-valued law
-    ``f = −F_f sign(v)`` for ``v ≠ 0``, ``f ∈ [−F_f, F_f]`` for ``v = 0`` (stick); it tends to it
-    as ``v_ε → 0``. ``v_ε`` is a solver setting (not from the standard): it must be small
-    against the relative velocities of the motion, and its tangent stiffness ``F_f/v_ε`` acts as
-    a damper, so the time step must resolve it. The lower stage gets ``−f``.
-
-    Parameters
-    ----------
-    relative_velocity_m_s
-        ``v = u̇_i − u̇_{i+1}`` (``u̇_{n−1}`` for the roof connection) [m/s].
-    friction_N
-        Saturation force ``F_f`` [N] (``StageSpec.friction_N``).
-    regularisation_velocity_m_s
-        ``v_ε > 0`` [m/s].
-
-    Returns
-    -------
-    ndarray
-        Force on the upper stage [N].
-    """
-    if not regularisation_velocity_m_s > 0.0:
-        raise ValueError("the regularisation velocity must be positive")
-    v = np.asarray(relative_velocity_m_s, dtype=float)
-    return -np.asarray(friction_N, dtype=float) * np.tanh(v / regularisation_velocity_m_s)
-
-
-def friction_force_stick_N(
-    relative_velocity_m_s: ArrayLike,
-    friction_N: ArrayLike,
-    stick_force_N: ArrayLike,
-) -> NDArray[np.float64]:
-    """Set-valued Coulomb friction resolved for an implicit (active-set) solver [N].
-
-    Sliding (``v ≠ 0``): ``−F_f sign(v)``. Sticking (``v = 0``): the force that keeps the
-    connection stuck, ``stick_force_N``, as long as ``|·| ≤ F_f``, else saturated at ``±F_f``
-    (then the connection starts to slide). The solver computes ``stick_force_N`` from the
-    equations with the connection locked.
-
-    Parameters
-    ----------
-    relative_velocity_m_s
-        ``v`` [m/s]; exactly 0 means stuck.
-    friction_N
-        Saturation force ``F_f`` [N].
-    stick_force_N
-        Force on the upper stage needed to keep ``v = 0`` [N].
-
-    Returns
-    -------
-    ndarray
-        Force on the upper stage [N].
-    """
-    v = np.asarray(relative_velocity_m_s, dtype=float)
-    limit = np.asarray(friction_N, dtype=float)
-    stuck = np.clip(np.asarray(stick_force_N, dtype=float), -limit, limit)
-    return np.where(v == 0.0, stuck, -limit * np.sign(v))
-
-
-def bump_stop_force_N(
-    relative_displacement_m: ArrayLike,
-    gap_m: float,
-    stiffness_N_m: float,
-    direction: str = "down",
-) -> NDArray[np.float64]:
-    """One-sided spring of a bump stop, acting on the upper stage of its connection [N].
-
-    Parameters
-    ----------
-    relative_displacement_m
-        ``d = u_i − u_{i+1}`` measured from the static working position [m].
-    gap_m
-        Free travel ``g`` before contact [m].
-    stiffness_N_m
-        Stiffness ``k_b`` in contact [N/m].
-    direction
-        ``"down"``: the stop limits the upper stage moving down, ``f = k_b max(0, −d − g)``
-        (pushes up); ``"up"``: it limits moving up, ``f = −k_b max(0, d − g)``.
-
-    Returns
-    -------
-    ndarray
-        Force on the upper stage [N]; the lower stage gets ``−f``.
-    """
-    d = np.asarray(relative_displacement_m, dtype=float)
-    if direction == "down":
-        return stiffness_N_m * np.maximum(0.0, -d - gap_m)
-    if direction == "up":
-        return -stiffness_N_m * np.maximum(0.0, d - gap_m)
-    raise ValueError(f"direction must be 'up' or 'down', got {direction!r}")

@@ -1,51 +1,35 @@
 """The HTML validation report of a run: ``report.html`` in every run folder (issue 6).
 
 One self-contained file rendered with Jinja2 from ``templates/report.html``: inline CSS, plots
-as inline SVG (matplotlib, :mod:`ocl_sim.report.plots`), no external resources and no JavaScript,
-printable on A4. What it contains and why is described in ``docs/report.md``.
+as inline SVG (:mod:`ocl_sim.report.figures`, drawn by :mod:`ocl_sim.report.plots`), no
+external resources and no JavaScript, printable on A4. What it contains and why is described
+in ``docs/report.md``.
 
 :func:`render_run_report` is called by :func:`ocl_sim.run.pipeline.run_scenario` inside the atomic
 write of the run folder; everything it needs is what the run already computed (the summary,
 the time histories, the compiled model); the static check of clause 7.3 (elasticity curve) is
-computed here.
+computed here (:func:`ocl_sim.report.static.static_for_report`).
 """
 
 from __future__ import annotations
 
-import datetime as dt
-import functools
-import importlib.metadata
-import platform
-import subprocess
-import sys
 from typing import Any
 
 import numpy as np
 
-from ocl_sim import __version__
-from ocl_sim.paths import checkout_root
+from ocl_sim.assess.checks import check_counts, shown_decimals, verdict, with_strict
+from ocl_sim.model.summary import model_summary
+from ocl_sim.report.figures import report_figures
+from ocl_sim.report.identity import now_utc, tool_identity
+from ocl_sim.report.static import static_for_report
 from ocl_sim.report.templating import environment
 
 __all__ = [
-    "LIBRARIES",
-    "TOOL_NAME",
-    "environment",
-    "force_spectrum",
-    "machine_identity",
+    "QUANTITY_LABELS",
+    "STATISTICS_ROWS",
     "render_run_report",
     "report_context",
-    "static_for_report",
-    "tool_identity",
 ]
-
-TOOL_NAME = "ocl-sim"
-#: Libraries whose versions identify the tool (certificate and report header).
-LIBRARIES = ("numpy", "scipy", "matplotlib", "h5py", "pydantic", "PyYAML", "Jinja2", "typer")
-#: Largest number of points of one curve in a plot (longer series are min/max decimated).
-MAX_PLOT_POINTS = 3000
-#: Force of the elasticity curve where the scenario names no static reference table [N]
-#: (the force of Tables A.2–A.4).
-DEFAULT_ELASTICITY_FORCE_N = 200.0
 
 #: Rows of the statistics table: summary key, label, format.
 STATISTICS_ROWS = (
@@ -85,283 +69,8 @@ QUANTITY_LABELS = {
 }
 
 
-# -- identity of the tool and the machine ------------------------------------------------------
-@functools.cache
-def _git_commit() -> str | None:
-    root = checkout_root()
-    if not (root / ".git").exists():
-        return None
-    try:
-        out = subprocess.run(
-            ["git", "-C", str(root), "rev-parse", "HEAD"],
-            capture_output=True,
-            text=True,
-            timeout=10,
-            check=True,
-        ).stdout.strip()
-        dirty = subprocess.run(
-            ["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
-            capture_output=True,
-            text=True,
-            timeout=10,
-            check=True,
-        ).stdout.strip()
-    except (OSError, subprocess.SubprocessError):
-        return None
-    return f"{out} (with uncommitted changes)" if dirty else out
-
-
-def tool_identity() -> dict[str, Any]:
-    """Name, version, git commit (when run from a checkout), Python and library versions."""
-    libs = {}
-    for name in LIBRARIES:
-        try:
-            libs[name] = importlib.metadata.version(name)
-        except importlib.metadata.PackageNotFoundError:
-            libs[name] = "not installed"
-    return {
-        "name": TOOL_NAME,
-        "version": __version__,
-        "git_commit": _git_commit(),
-        "python": platform.python_version(),
-        "python_implementation": platform.python_implementation(),
-        "libraries": libs,
-    }
-
-
-def machine_identity() -> dict[str, Any]:
-    """The machine the tool ran on (host name, operating system, processor, CPU count)."""
-    import os
-
-    return {
-        "hostname": platform.node(),
-        "platform": platform.platform(),
-        "machine": platform.machine(),
-        "processor": platform.processor() or platform.machine(),
-        "cpu_count": os.cpu_count(),
-        "python_executable": sys.executable,
-    }
-
-
-def now_utc() -> str:
-    """The current date and time, UTC, as printed in reports."""
-    return dt.datetime.now(dt.UTC).strftime("%Y-%m-%d %H:%M:%S UTC")
-
-
-# -- templates ---------------------------------------------------------------------------------
-# -- data for the plots ------------------------------------------------------------------------
-def _decimate(x: np.ndarray, *ys: np.ndarray, n_max: int = MAX_PLOT_POINTS):
-    """Min/max decimation of curves sharing ``x`` to about ``n_max`` points (peaks kept)."""
-    n = x.size
-    if n <= n_max:
-        return (x, *ys)
-    buckets = n_max // 2
-    edges = np.linspace(0, n, buckets + 1).astype(int)
-    idx = []
-    ref = ys[0]
-    for a, b in zip(edges[:-1], edges[1:], strict=True):
-        if b <= a:
-            continue
-        seg = ref[a:b]
-        i, j = a + int(np.argmin(seg)), a + int(np.argmax(seg))
-        idx.extend(sorted({i, j}))
-    ii = np.asarray(idx, dtype=int)
-    return (x[ii], *(y[ii] for y in ys))
-
-
-def force_spectrum(force_N: np.ndarray, dt_s: float) -> tuple[np.ndarray, np.ndarray]:
-    """One-sided amplitude spectrum of a force record, mean removed.
-
-    Returns
-    -------
-    f_Hz, amplitude_N
-        ``amplitude_N[k] = 2 |X_k| / n`` (the amplitude of a sine at ``f_Hz[k]``).
-    """
-    x = np.asarray(force_N, dtype=float)
-    x = x - x.mean()
-    n = x.size
-    spec = np.fft.rfft(x)
-    amp = 2.0 * np.abs(spec) / n
-    amp[0] = 0.0
-    return np.fft.rfftfreq(n, dt_s), amp
-
-
-def _section_mask(x: np.ndarray, section: tuple[float, float]) -> np.ndarray:
-    return (x >= section[0] - 1e-9) & (x <= section[1] + 1e-9)
-
-
-def _plots(summary: dict, series, scenario, static: dict | None) -> dict[str, str]:
-    from ocl_sim.post.filters import butterworth_lowpass
-    from ocl_sim.report import plots
-
-    flt = scenario.analysis.filter
-    dt_s = series.dt_s
-    section = tuple(summary["analysis_section_m"])
-    supports_x = np.unique(np.round(np.asarray(series.support_x_m, dtype=float), 3))
-
-    def lowpass(x: np.ndarray) -> np.ndarray:
-        return butterworth_lowpass(x, dt_s, flt.order, flt.cutoff_Hz, zero_phase=flt.zero_phase)
-
-    labels = [
-        f"pantograph {p['index']} ({p.get('name', '')})".replace(" ()", "")
-        for p in summary["pantographs"]
-    ]
-    force_traces, height_traces, spectra = [], [], []
-    for i in range(series.n_pantographs):
-        x = np.asarray(series.contact_x_m[i], dtype=float)
-        F = np.asarray(series.contact_force_N[i], dtype=float)
-        Ff = lowpass(F)
-        xs, raw = _decimate(x, F)
-        xf, filt = _decimate(x, Ff)
-        force_traces.append(
-            {"label": labels[i], "x_m": xs, "raw_N": raw, "filtered_x_m": xf, "filtered_N": filt}
-        )
-        h = 1e3 * lowpass(np.asarray(series.contact_point_height_m[i], dtype=float))
-        xh, hh = _decimate(x, h)
-        height_traces.append({"label": labels[i], "x_m": xh, "height_mm": hh})
-        sel = _section_mask(x, section)
-        f_Hz, amp = force_spectrum(F[sel], dt_s) if sel.sum() > 16 else (np.zeros(0),) * 2
-        keep = f_Hz <= 25.0
-        p = summary["pantographs"][i]
-        spectra.append(
-            {
-                "label": labels[i],
-                "f_Hz": f_Hz[keep],
-                "amplitude_N": amp[keep],
-                "std_0_5_N": p["std_0_5_N"] if p["std_0_5_N"] is not None else float("nan"),
-                "std_5_20_N": p["std_5_20_N"] if p["std_5_20_N"] is not None else float("nan"),
-            }
-        )
-    histograms = []
-    for label, p in zip(labels, summary["pantographs"], strict=True):
-        hist = p.get("histogram") or {"edges_N": [], "counts": []}
-        histograms.append(
-            {
-                "label": label,
-                "edges_N": hist["edges_N"],
-                "counts": hist["counts"],
-                "mean_N": _nan(p["mean_N"]),
-                "std_N": _nan(p["std_N"]),
-                "skewness": _nan(p["skewness"]),
-                "excess_kurtosis": _nan(p["excess_kurtosis"]),
-            }
-        )
-    uplifts = [
-        {
-            "label": label,
-            "points": [
-                (u["x_m"], u["uplift_mm"])
-                for u in p["uplift_at_supports"]
-                if u["uplift_mm"] is not None and np.isfinite(u["uplift_mm"])
-            ],
-        }
-        for label, p in zip(labels, summary["pantographs"], strict=True)
-    ]
-    out = {
-        "contact_force": plots.contact_force_svg(
-            force_traces, supports_x, section, float(flt.cutoff_Hz)
-        ),
-        "histogram": plots.force_histogram_svg(histograms),
-        "spectrum": plots.force_spectrum_svg(spectra),
-        "uplift": plots.support_uplift_svg(uplifts, section),
-        "contact_point_height": plots.contact_point_height_svg(height_traces, supports_x, section),
-    }
-    if static is not None and static.get("elasticity_curve"):
-        references = [
-            (c["x_m"], c["reference"])
-            for c in static.get("checks", [])
-            if c["quantity"] == "elasticity"
-        ]
-        out["elasticity"] = plots.elasticity_svg(
-            static["elasticity_curve"], static["points"], references or None
-        )
-    return out
-
-
-def _nan(v: Any) -> float:
-    return float("nan") if v is None else float(v)
-
-
-# -- the static check shown in the report ------------------------------------------------------
-def static_for_report(scenario, equilibrium=None) -> tuple[dict | None, str]:
-    """The static check (7.3) shown in the report, and a sentence saying what it is.
-
-    With ``validation.static`` set: :func:`ocl_sim.assess.static_check.run_static_check` (the checks
-    against the reference table). Otherwise the elasticity of the middle span of the first
-    tension length at :data:`DEFAULT_ELASTICITY_FORCE_N` (no checks). ``None`` where neither
-    can be computed (the reason is in the sentence).
-    """
-    from ocl_sim.errors import OclError
-
-    target = scenario.validation.static
-    if target is not None:
-        from ocl_sim.assess.static_check import run_static_check
-
-        try:
-            result = run_static_check(scenario)
-        except OclError as exc:
-            return None, f"The static check against Table {target.table} failed to run: {exc}"
-        result["table"] = target.table
-        return result, (
-            f"Static check of clause 7.3 against Table {target.table} with the tolerances of "
-            "Table 1."
-        )
-    try:
-        from ocl_sim.model.compile import compile_model
-        from ocl_sim.solve.equilibrium import solve_equilibrium
-        from ocl_sim.solve.static import span_statics
-
-        if equilibrium is None:
-            equilibrium = solve_equilibrium(compile_model(scenario))
-        model = equilibrium.model
-        tl = model.tension_lengths[0]
-        span = int(tl.span_length_m.size // 2)
-        res = span_statics(
-            model,
-            tl.name,
-            [span],
-            force_N=DEFAULT_ELASTICITY_FORCE_N,
-            equilibrium=equilibrium,
-        )
-    except (OclError, ValueError, RuntimeError, np.linalg.LinAlgError) as exc:
-        return None, f"The elasticity could not be computed: {exc}"
-    result = {
-        "scenario": scenario.name,
-        "force_N": DEFAULT_ELASTICITY_FORCE_N,
-        "span": {
-            "tension_length": tl.name,
-            "index": span + 1,
-            "start_m": res.start_m,
-            "length_m": res.length_m,
-        },
-        "points": [
-            {
-                "kind": p.kind,
-                "index": p.index,
-                "cw": p.cw,
-                "x_m": p.x_m,
-                "presag_mm": p.presag_mm,
-                "elasticity_mm_N": p.elasticity_mm_N,
-                "dropper_length_m": p.dropper_length_m,
-            }
-            for p in res.points
-        ],
-        "elasticity_curve": [[float(x), float(e)] for x, e in res.curve],
-        "checks": [],
-        "verdict": "none",
-        "table": None,
-    }
-    return result, (
-        "The scenario names no static reference table: elasticity of span "
-        f"{span + 1} of tension length {tl.name} at {DEFAULT_ELASTICITY_FORCE_N:g} N, "
-        "without checks."
-    )
-
-
 # -- the report --------------------------------------------------------------------------------
 def _model_section(scenario, model, summary: dict) -> dict[str, Any]:
-    from ocl_sim.model.summary import model_summary
-
     ms = model_summary(model, scenario)
     wires = scenario.catenary.wires
     n_cw = wires.contact.count
@@ -444,8 +153,6 @@ def report_context(
     date: str | None = None,
 ) -> dict[str, Any]:
     """Everything ``templates/report.html`` shows (plain data and inline SVG strings)."""
-    from ocl_sim.run.pipeline import check_counts, shown_decimals, verdict, with_strict
-
     # with_strict: a summary.json written before "shown"/"passed_strict" existed still renders
     checks = [with_strict(c) for c in summary["checks"]]
     passed = sum(1 for c in checks if c["passed"])
@@ -477,7 +184,7 @@ def report_context(
         "filter": summary["filter"],
         "bands": scenario.analysis.bands,
         "section_kind": scenario.analysis.section.kind,
-        "plots": _plots(summary, series, scenario, static),
+        "plots": report_figures(summary, series, scenario, static),
         "statistics_rows": STATISTICS_ROWS,
         "checks": check_rows,
         "checks_passed": passed,
@@ -527,7 +234,7 @@ def render_run_report(
     summary
         The run's ``summary.json`` content.
     series
-        The run's :class:`~ocl_sim.results.files.TimeSeries`.
+        The run's :class:`~ocl_sim.results.timeseries.TimeSeries`.
     date
         Date printed in the header (default: now, UTC).
     rerendered

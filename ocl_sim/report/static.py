@@ -1,13 +1,37 @@
-"""Write the static check's results folder: ``static.json`` and ``static.html`` (clause 7.3)."""
+"""The static check of clause 7.3 in the results: the static check's own results folder
+(``static.json`` and ``static.html``, ``ocl static``) and the static result shown in a run's
+report (:func:`static_for_report`)."""
+
+from __future__ import annotations
 
 import datetime as dt
 import json
 from pathlib import Path
 
+import numpy as np
+
 from ocl_sim import __version__
+from ocl_sim.assess.static_check import run_static_check
+from ocl_sim.errors import OclError
+from ocl_sim.model.compile import compile_model
 from ocl_sim.report.plots import elasticity_svg
 from ocl_sim.report.templating import environment
 from ocl_sim.results.atomic import atomic_folder
+from ocl_sim.solve.equilibrium import Equilibrium, solve_equilibrium
+from ocl_sim.solve.static import span_statics
+from ocl_sim.spec.scenario import Scenario
+
+__all__ = [
+    "DEFAULT_ELASTICITY_FORCE_N",
+    "render_static_html",
+    "static_for_report",
+    "static_table_text",
+    "write_static_results",
+]
+
+#: Force of the elasticity curve where the scenario names no static reference table [N]
+#: (the force of Tables A.2–A.4).
+DEFAULT_ELASTICITY_FORCE_N = 200.0
 
 
 def render_static_html(result: dict, table: str | None) -> str:
@@ -61,3 +85,77 @@ def static_table_text(result: dict) -> str:
     passed = sum(1 for c in result["checks"] if c["passed"])
     lines.append(f"verdict: {result['verdict'].upper()} ({passed}/{len(result['checks'])} passed)")
     return "\n".join(lines)
+
+
+def static_for_report(
+    scenario: Scenario, equilibrium: Equilibrium | None = None
+) -> tuple[dict | None, str]:
+    """The static check (7.3) shown in the report, and a sentence saying what it is.
+
+    With ``validation.static`` set: :func:`ocl_sim.assess.static_check.run_static_check` (the
+    checks against the reference table). Otherwise the elasticity of the middle span of the first
+    tension length at :data:`DEFAULT_ELASTICITY_FORCE_N` (no checks). ``None`` where neither
+    can be computed (the reason is in the sentence).
+
+    ``equilibrium``: a solved equilibrium of the scenario's model (the run's,
+    ``Prepared.equilibrium``), used for the elasticity without a reference table; solved here
+    where not given. The check against a reference table always compiles and solves its own
+    (:func:`~ocl_sim.assess.static_check.run_static_check` takes no equilibrium).
+    """
+    target = scenario.validation.static
+    if target is not None:
+        try:
+            result = run_static_check(scenario)
+        except OclError as exc:
+            return None, f"The static check against Table {target.table} failed to run: {exc}"
+        result["table"] = target.table
+        return result, (
+            f"Static check of clause 7.3 against Table {target.table} with the tolerances of "
+            "Table 1."
+        )
+    try:
+        if equilibrium is None:
+            equilibrium = solve_equilibrium(compile_model(scenario))
+        model = equilibrium.model
+        tl = model.tension_lengths[0]
+        span = int(tl.span_length_m.size // 2)
+        res = span_statics(
+            model,
+            tl.name,
+            [span],
+            force_N=DEFAULT_ELASTICITY_FORCE_N,
+            equilibrium=equilibrium,
+        )
+    except (OclError, ValueError, RuntimeError, np.linalg.LinAlgError) as exc:
+        return None, f"The elasticity could not be computed: {exc}"
+    result = {
+        "scenario": scenario.name,
+        "force_N": DEFAULT_ELASTICITY_FORCE_N,
+        "span": {
+            "tension_length": tl.name,
+            "index": span + 1,
+            "start_m": res.start_m,
+            "length_m": res.length_m,
+        },
+        "points": [
+            {
+                "kind": p.kind,
+                "index": p.index,
+                "cw": p.cw,
+                "x_m": p.x_m,
+                "presag_mm": p.presag_mm,
+                "elasticity_mm_N": p.elasticity_mm_N,
+                "dropper_length_m": p.dropper_length_m,
+            }
+            for p in res.points
+        ],
+        "elasticity_curve": [[float(x), float(e)] for x, e in res.curve],
+        "checks": [],
+        "verdict": "none",
+        "table": None,
+    }
+    return result, (
+        "The scenario names no static reference table: elasticity of span "
+        f"{span + 1} of tension length {tl.name} at {DEFAULT_ELASTICITY_FORCE_N:g} N, "
+        "without checks."
+    )

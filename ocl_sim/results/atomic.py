@@ -2,9 +2,9 @@
 and single files (a temporary file beside the target and one rename).
 
 An interrupted or failed run leaves at most a hidden ``.tmp-*`` folder, never something that
-looks like a result; :func:`clean_stale` removes those whose writer is gone (never a live
-writer's). :func:`check_output_folder` says, before anything runs, whether results can be
-written where the user asked.
+looks like a result; :func:`ocl_sim.results.locks.clean_stale` removes those whose writer is
+gone (never a live writer's). :func:`check_output_folder` says, before anything runs, whether
+results can be written where the user asked.
 
 **Concurrent writers of one folder** (two ``ocl run`` of one scenario name into one output
 folder, two sweeps that share a case). The new folder replaces the old one with
@@ -17,13 +17,8 @@ own and the new one renamed in, retried while another writer gets in between: al
 and a complete result at the end, but the folder is absent between the two renames. No lock is
 taken for the swap, so nothing can go stale; the last writer wins.
 
-**Temporary folders** are named ``.tmp-<name>-<host>.<pid>.<random>`` (``host``: a hash of the
-host name and the pid namespace) and created with ``mkdir`` (mode 0777 less the umask, like
-any folder; ``mkdtemp`` would give 0700), and the writer holds an ``flock`` on its folder while
-it writes. A temporary folder is stale when it was made on this host and in this pid namespace,
-its pid is gone (or a zombie) and nobody holds its lock: the lock covers pid namespaces and
-pid-less reuse on a local file system, the pid check file systems without ``flock``; a reused
-pid keeps a stale folder, never the reverse.
+Temporary folders and files are named and locked by :mod:`ocl_sim.results.locks`, which also
+finds and removes the stale ones.
 """
 
 from __future__ import annotations
@@ -31,27 +26,18 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import errno
-import hashlib
 import os
-import re
-import secrets
-import shutil
-import socket
 import stat
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
-try:
-    import fcntl
-except ImportError:  # pragma: no cover - not POSIX: the pid in the name alone decides
-    fcntl = None  # type: ignore[assignment]
+from ocl_sim.errors import ScenarioError
+from ocl_sim.results.locks import lock_folder, make_temp_dir, remove_path, temp_name
 
 __all__ = [
     "atomic_folder",
     "check_output_folder",
-    "clean_stale",
     "output_folder_problem",
-    "stale_temporaries",
     "write_text_atomic",
 ]
 
@@ -62,131 +48,6 @@ _RENAME_EXCHANGE = 2
 _AT_FDCWD = -100
 #: Whether to try ``renameat2(RENAME_EXCHANGE)``; set to False once it is known not to work.
 _EXCHANGE = True
-_TEMP = re.compile(r"^\.tmp-(?P<name>.*)-(?P<host>[0-9a-f]{8})\.(?P<pid>\d+)\.[0-9a-f]{8}$")
-_host_tag: str | None = None
-
-
-# -- temporary folders and their owners ---------------------------------------------------
-def host_tag() -> str:
-    """Eight hex digits naming this host and pid namespace (pids mean something only there)."""
-    global _host_tag
-    if _host_tag is None:
-        try:
-            ns = str(os.stat("/proc/self/ns/pid").st_ino)
-        except OSError:
-            ns = ""
-        _host_tag = hashlib.sha256(f"{socket.gethostname()}\0{ns}".encode()).hexdigest()[:8]
-    return _host_tag
-
-
-def _temp_name(final_name: str) -> str:
-    return f".tmp-{final_name}-{host_tag()}.{os.getpid()}.{secrets.token_hex(4)}"
-
-
-def _make_temp_dir(final: Path) -> Path:
-    """A new, empty, hidden folder beside ``final`` with the umask's mode (``mkdir``)."""
-    while True:
-        work = final.parent / _temp_name(final.name)
-        try:
-            os.mkdir(work, 0o777)
-        except FileExistsError:  # pragma: no cover - 32 random bits
-            continue
-        return work
-
-
-def _folder_fd(folder: Path) -> int | None:
-    """A read-only descriptor of ``folder`` to ``flock``, or None (no ``flock``, or gone)."""
-    if fcntl is None:  # pragma: no cover
-        return None
-    try:
-        return os.open(folder, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
-    except OSError:
-        return None
-
-
-def _lock(folder: Path) -> int | None:
-    """Hold an exclusive ``flock`` on ``folder`` (a file descriptor), or None where the file
-    system has no ``flock`` (then the pid in the name alone says whether the writer lives)."""
-    fd = _folder_fd(folder)
-    if fd is None:
-        return None
-    try:
-        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except OSError:
-        os.close(fd)
-        return None
-    return fd
-
-
-def _locked_by_someone(folder: Path) -> bool | None:
-    """Whether another process holds the ``flock`` of ``folder`` (None: cannot tell)."""
-    fd = _folder_fd(folder)
-    if fd is None:
-        return None
-    try:
-        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except BlockingIOError:
-        return True
-    except OSError:
-        return None
-    finally:
-        os.close(fd)
-    return False
-
-
-def _pid_alive(pid: int) -> bool:
-    if pid <= 0:
-        return True  # not a pid we wrote: leave it
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True  # another user's process
-    try:
-        with open(f"/proc/{pid}/stat", encoding="ascii", errors="replace") as fh:
-            state = fh.read().rsplit(")", 1)[1].split()[0]
-    except (OSError, IndexError):
-        return True
-    return state not in ("Z", "X")  # a zombie writes nothing
-
-
-def stale_temporaries(folder: Path) -> list[Path]:
-    """The hidden temporary folders in ``folder`` whose writers are gone (see the module).
-
-    Folders of another host or pid namespace, of a live pid or with a held lock are not listed,
-    nor anything not named by :func:`atomic_folder`.
-    """
-    try:
-        entries = list(os.scandir(folder))
-    except OSError:
-        return []
-    stale = []
-    for entry in entries:
-        m = _TEMP.match(entry.name)
-        if m is None or m["host"] != host_tag():
-            continue
-        path = Path(entry.path)
-        if _pid_alive(int(m["pid"])) or _locked_by_someone(path):
-            continue
-        stale.append(path)
-    return stale
-
-
-def clean_stale(folder: Path) -> list[Path]:
-    """Remove the stale temporary folders of :func:`stale_temporaries`; return them."""
-    removed = stale_temporaries(Path(folder))
-    for path in removed:
-        _remove(path)
-    return removed
-
-
-def _remove(path: Path) -> None:
-    if path.is_dir() and not path.is_symlink():
-        shutil.rmtree(path, ignore_errors=True)
-    else:
-        with contextlib.suppress(OSError):
-            path.unlink()
 
 
 # -- installing the new folder --------------------------------------------------------------
@@ -229,7 +90,7 @@ def _install(work: Path, final: Path) -> None:
     """Put ``work`` in the place of ``final`` (see the module for concurrent writers)."""
     for _ in range(MAX_INSTALL_ATTEMPTS):
         if _exchange(work, final):
-            _remove(work)  # what was ``final`` is now at ``work``
+            remove_path(work)  # what was ``final`` is now at ``work``
             return
         try:
             os.rename(work, final)  # nothing there (or an empty folder)
@@ -238,7 +99,7 @@ def _install(work: Path, final: Path) -> None:
             if exc.errno not in _TAKEN:
                 raise
         # an old result, or another writer's: move it aside under a name of ours, then retry
-        aside = final.parent / _temp_name(final.name)
+        aside = final.parent / temp_name(final.name)
         try:
             os.rename(final, aside)
         except FileNotFoundError:
@@ -247,12 +108,12 @@ def _install(work: Path, final: Path) -> None:
             os.rename(work, final)
         except OSError as exc:
             if exc.errno in _TAKEN:
-                _remove(aside)  # an older result: a newer writer's is in place; try again
+                remove_path(aside)  # an older result: a newer writer's is in place; try again
                 continue
             with contextlib.suppress(OSError):
                 os.rename(aside, final)  # put the old result back
             raise
-        _remove(aside)
+        remove_path(aside)
         return
     raise OSError(errno.EBUSY, f"{final}: other writers kept replacing it; gave up")
 
@@ -273,14 +134,14 @@ def atomic_folder(final: Path) -> Iterator[Path]:
     """
     final = Path(final)
     final.parent.mkdir(parents=True, exist_ok=True)
-    work = _make_temp_dir(final)
-    lock = _lock(work)
+    work = make_temp_dir(final)
+    lock = lock_folder(work)
     try:
         try:
             yield work
             _install(work, final)
         except BaseException:
-            _remove(work)
+            remove_path(work)
             raise
     finally:
         if lock is not None:
@@ -312,8 +173,8 @@ def _why_not_writable(folder: Path) -> str | None:
     if not os.access(folder, os.W_OK | os.X_OK, **kwargs):
         return "is a folder without write permission"
     # the permission bits are not the whole story (root, ACLs, pseudo file systems): try it;
-    # the probe is a temporary folder of ours, removed at once (or by clean_stale)
-    probe = folder / _temp_name("probe")
+    # the probe is a temporary folder of ours, removed at once (or by locks.clean_stale)
+    probe = folder / temp_name("probe")
     try:
         os.mkdir(probe, 0o700)
     except OSError as exc:
@@ -371,8 +232,6 @@ def check_output_folder(path: Path, children: Iterable[str] = ()) -> None:
     ScenarioError
         ``<path>: <why>, expected a folder you can write`` (exit status 2).
     """
-    from ocl_sim.errors import ScenarioError
-
     path = Path(path)
     why = output_folder_problem(path)
     if why is not None:
@@ -400,12 +259,13 @@ def write_text_atomic(path: Path, text: str) -> None:
     """Write ``text`` to ``path`` through a temporary file beside it and one rename.
 
     Readers see the old file or the new one, never a part; on an error the old file stays
-    and the temporary file is removed (after a kill, :func:`clean_stale` removes it). A new
-    file gets the mode an ordinary write gives (0666 less the umask), a replaced one keeps its.
+    and the temporary file is removed (after a kill,
+    :func:`ocl_sim.results.locks.clean_stale` removes it). A new file gets the mode an
+    ordinary write gives (0666 less the umask), a replaced one keeps its.
     """
     path = Path(path)
     while True:
-        tmp = path.parent / _temp_name(path.name)
+        tmp = path.parent / temp_name(path.name)
         try:
             fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
         except FileExistsError:  # pragma: no cover - 32 random bits

@@ -12,9 +12,10 @@ relative displacement from the static working position is ``d = bᵀz`` with
   penetration ``p = −σ d − g``, the force is ``σ k max(0, p) b``: while active, a spring
   ``k b bᵀ`` plus the constant ``−σ k g b``.
 * **Friction** of saturation ``F_f`` (set-valued Coulomb law, the implicit counterpart of
-  :func:`ocl_sim.model.pantograph.friction_force_stick_N`): *stuck*, the connection does not
-  slide (``bᵀv = 0`` at the end of the step) and carries whatever force ``|f| ≤ F_f`` that takes;
-  *sliding* with sign ``s``, it carries ``f = s F_f`` and must move against it (``s·bᵀv ≤ 0``).
+  :func:`ocl_sim.model.pantograph_laws.friction_force_stick_N`): *stuck*, the connection does
+  not slide (``bᵀv = 0`` at the end of the step) and carries whatever force ``|f| ≤ F_f`` that
+  takes; *sliding* with sign ``s``, it carries ``f = s F_f`` and must move against it
+  (``s·bᵀv ≤ 0``).
 
 For a given state of all elements (stops touching or not, frictions stuck or sliding) a chain is
 linear, so its end-of-step displacement is affine in the contact forces,

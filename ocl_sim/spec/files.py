@@ -17,15 +17,12 @@ from pydantic import ValidationError
 from ocl_sim.errors import ScenarioError
 from ocl_sim.spec.catenary import CatenarySpec
 from ocl_sim.spec.kinds import KINDS
-from ocl_sim.spec.loader import (
-    LoadedDocument,
-    format_loc,
-    load_document,
-    one_line,
-    validation_messages,
-)
+from ocl_sim.spec.loader import load_document
+from ocl_sim.spec.locations import LoadedDocument, format_loc
+from ocl_sim.spec.messages import validation_messages
 from ocl_sim.spec.rules import catenary_problems, scenario_problems
 from ocl_sim.spec.scenario import Scenario
+from ocl_sim.spec.text import one_line
 
 
 @dataclass(frozen=True)

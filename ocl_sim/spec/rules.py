@@ -10,7 +10,7 @@ located messages, by :mod:`ocl_sim.assess.inputs` — the spec never computes.
 from collections.abc import Iterator
 
 from ocl_sim.spec.catenary import CatenarySpec, DropperTableSpec
-from ocl_sim.spec.loader import Loc
+from ocl_sim.spec.locations import Loc
 from ocl_sim.spec.scenario import Scenario
 
 #: Table values are exact decimals; sums that should match agree to float rounding.

@@ -11,10 +11,10 @@ sweep:
 ```
 
 Keys of ``grid`` and ``zip`` are field paths as ``ocl show`` prints them and errors name them
-(:func:`ocl_sim.spec.loader.format_loc`): ``operation.speed_kmh``,
+(:func:`ocl_sim.spec.locations.format_loc`): ``operation.speed_kmh``,
 ``operation.train[1].distance_m``, ``catenary.dropper_tables["B.11"].lengths_m``. This module
 only describes the file; whether a path exists in the base scenario and whether every case is a
-valid scenario is checked by :func:`ocl_sim.batch.sweep.load_sweep`.
+valid scenario is checked by :func:`ocl_sim.batch.plan.load_sweep`.
 """
 
 import json
@@ -23,7 +23,7 @@ from typing import Annotated, Any
 
 from pydantic import AfterValidator, Field, field_validator, model_validator
 
-from ocl_sim.results.files import PANTOGRAPH_KEYS
+from ocl_sim.results.summary import PANTOGRAPH_KEYS
 from ocl_sim.spec.base import StrictModel
 
 __all__ = ["METRICS", "FieldPath", "SweepFile", "SweepSpec", "parse_field_path"]

@@ -12,7 +12,7 @@
 # - Units are in the key suffix: _m, _mm, _kmh, _N, _mm_N, _kN_m, _Hz, _per_s, _s, _pct.
 # - A range is [lower, upper] exactly as printed ("31,9 to 34,8" -> [31.9, 34.8]).
 # - Every block carries `clause:` and/or `table:` and short `notes:` for any judgement made.
-# - Nothing here is computed; derived quantities live in code (ocl_sim/standards/tables.py).
+# - Nothing here is computed; derived quantities live in code (ocl_sim/standards/*.py).
 
 meta:
   standard: "EN 50318:2018 / IEC 63453"

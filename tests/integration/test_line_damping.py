@@ -7,15 +7,15 @@ import scipy.sparse.linalg as sla
 
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.paths import scenarios_dir
-from ocl_sim.run import pipeline as pl
-from ocl_sim.solve.dynamic import LineSystem
-from ocl_sim.standards.tables import rayleigh_damping
+from ocl_sim.run.prepare import prepare
+from ocl_sim.solve.line_system import LineSystem
+from ocl_sim.standards.reference_model import rayleigh_damping
 
 
 @pytest.mark.parametrize("case", ["annexA_id1", "annexA_id3", "annexA_id5"])
 def test_modal_damping_of_the_assembled_line_is_that_of_a21(case):
     sc = load_scenario(scenarios_dir() / f"{case}.yaml").scenario
-    prep = pl.prepare(sc)
+    prep = prepare(sc)
     line = LineSystem.build(prep.equilibrium.model, prep.settings)
     K, M, C = line.K.tocsc(), line.M.tocsc(), line.C.tocsc()
     lam, phi = sla.eigsh(K, k=6, M=M, sigma=(2 * np.pi * 2.0) ** 2, which="LM")

@@ -9,7 +9,7 @@ import pytest
 from typer.testing import CliRunner
 
 from ocl_sim.cli import app
-from ocl_sim.results.files import BOUND_FILES, MANIFEST_NAME, write_manifest
+from ocl_sim.results.manifest import BOUND_FILES, MANIFEST_NAME, write_manifest
 
 runner = CliRunner()
 

@@ -11,7 +11,8 @@ from typer.testing import CliRunner
 
 from ocl_sim.cli import app
 from ocl_sim.paths import scenarios_dir
-from ocl_sim.results.files import PANTOGRAPH_KEYS, SUMMARY_KEYS, read_summary, read_timeseries
+from ocl_sim.results.summary import PANTOGRAPH_KEYS, SUMMARY_KEYS, read_summary
+from ocl_sim.results.timeseries import read_timeseries
 
 runner = CliRunner()
 
@@ -86,10 +87,10 @@ def test_annex_a_id1_writes_the_contract(tmp_path):
 def test_progress_bar_only_after_a_second():
     import io
 
-    from ocl_sim.run.pipeline import _Progress
+    from ocl_sim.run.progress import Progress
 
     out = io.StringIO()
-    bar = _Progress("case", True, stream=out)
+    bar = Progress("case", True, stream=out)
     bar(0.5)
     assert out.getvalue() == ""  # a short run shows nothing
     bar.t0 -= 2.0
@@ -98,7 +99,7 @@ def test_progress_bar_only_after_a_second():
     assert "case" in out.getvalue() and " 50%" in out.getvalue()
     assert out.getvalue().endswith("\n")
     quiet = io.StringIO()
-    silent = _Progress("case", False, stream=quiet)
+    silent = Progress("case", False, stream=quiet)
     silent.t0 -= 2.0
     silent(0.5)
     silent.close()
@@ -120,7 +121,7 @@ def test_the_next_run_removes_what_killed_runs_left_and_results_get_the_umasks_m
 ):
     import multiprocessing
 
-    from ocl_sim.results.atomic import host_tag
+    from ocl_sim.results.locks import host_tag
 
     out = tmp_path / "out"
     out.mkdir()

@@ -6,7 +6,8 @@ import pytest
 
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.paths import scenarios_dir
-from ocl_sim.run import pipeline as pl
+from ocl_sim.run.postprocess import postprocess
+from ocl_sim.run.prepare import prepare, simulate_scenario
 
 #: The discretisation criterion: relative change of every σ [-].
 SIGMA_RTOL = 0.02
@@ -14,9 +15,9 @@ SIGMA_KEYS = ("std_N", "std_0_5_N", "std_5_20_N", "std_0_20_N")
 
 
 def _results(scenario):
-    prep = pl.prepare(scenario)
-    sim = pl.simulate_scenario(prep)
-    return pl.postprocess(sim.series, scenario, prep.equilibrium.model, prep.plan)
+    prep = prepare(scenario)
+    sim = simulate_scenario(prep)
+    return postprocess(sim.series, scenario, prep.equilibrium.model, prep.plan)
 
 
 def _scenario(name):

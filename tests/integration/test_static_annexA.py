@@ -8,7 +8,7 @@ import pytest
 
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.assess.static_check import run_static_check
-from ocl_sim.standards.tables import static_reference
+from ocl_sim.standards.static_tables import static_reference
 
 SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
 CASES = {"annexA_id1": "A.2", "annexA_id3": "A.3", "annexA_id5": "A.4"}

@@ -20,7 +20,8 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from ocl_sim.batch.sweep import complete_result, load_sweep
+from ocl_sim.batch.executors import complete_result
+from ocl_sim.batch.plan import load_sweep
 from ocl_sim.cli import app
 
 ROOT = Path(__file__).resolve().parents[2]

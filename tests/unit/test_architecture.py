@@ -37,6 +37,10 @@ FLAT = {"__init__", "cli", "errors", "paths"}
 #: plain install must not need at import time.
 DEFERRED_ALLOWED = {"dask", "distributed", "fcntl"}
 
+#: Modules whose functions may import the package's stages: the command line loads the stage a
+#: command calls when that command runs (``ocl --help`` 0.2 s instead of 1.9 s, ocl_sim/cli.py).
+DEFERRED_STAGES_ALLOWED = {"ocl_sim.cli"}
+
 MAX_LINES = 400
 
 
@@ -62,10 +66,27 @@ def _unit(module: str) -> str:
     return parts[1]
 
 
+def _module_level(tree: ast.Module) -> set[int]:
+    """Ids of the statements run at import time: the module body and the bodies of its
+    top-level ``try``/``if`` blocks (a guarded import of an optional library counts as top)."""
+    ids: set[int] = set()
+    stack = list(tree.body)
+    while stack:
+        node = stack.pop()
+        ids.add(id(node))
+        if isinstance(node, ast.Try):
+            stack += [*node.body, *node.orelse, *node.finalbody]
+            for handler in node.handlers:
+                stack += handler.body
+        elif isinstance(node, ast.If):
+            stack += [*node.body, *node.orelse]
+    return ids
+
+
 def _imports(path: Path) -> list[tuple[int, str, bool]]:
     """``(line, imported ocl_sim module, at top level)`` for every internal import."""
     tree = ast.parse(path.read_text(encoding="utf-8"))
-    top = {id(n) for n in tree.body}
+    top = _module_level(tree)
     found = []
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
@@ -85,7 +106,7 @@ def _imports(path: Path) -> list[tuple[int, str, bool]]:
 
 def _deferred_external(path: Path) -> list[tuple[int, str]]:
     tree = ast.parse(path.read_text(encoding="utf-8"))
-    top = {id(n) for n in tree.body}
+    top = _module_level(tree)
     bad = []
     for node in ast.walk(tree):
         if id(node) in top or not isinstance(node, ast.Import | ast.ImportFrom):
@@ -168,9 +189,10 @@ def test_modules_stay_short():
 
 def test_imports_at_the_top():
     deferred = []
-    for path in MODULES.values():
+    for module, path in MODULES.items():
         rel = path.relative_to(PACKAGE.parent)
-        deferred += [f"{rel}:{line}: {name}" for line, name, top in _imports(path) if not top]
+        if module not in DEFERRED_STAGES_ALLOWED:
+            deferred += [f"{rel}:{line}: {name}" for line, name, top in _imports(path) if not top]
         deferred += [f"{rel}:{line}: {name}" for line, name in _deferred_external(path)]
     assert not deferred, "imports inside functions (only optional extras may be):\n" + "\n".join(
         sorted(set(deferred))

@@ -1,21 +1,26 @@
-"""Limits of validation, clause 10.3 (ocl_sim.assess.envelope, ``ocl envelope``)."""
+"""Limits of validation, clause 10.3 (ocl_sim.assess.validity, ocl_sim.batch.envelope,
+``ocl envelope``)."""
 
 import json
 import math
+import types
 from pathlib import Path
 
 import pytest
 from typer.testing import CliRunner
 
-from ocl_sim.assess.envelope import (
+from ocl_sim.assess.inputs import load_scenario
+from ocl_sim.assess.validity import (
     assess_envelope,
+    coverage,
     domain_from_facts,
     scenario_facts,
-    validated_domains,
     within_domain,
 )
-from ocl_sim.assess.inputs import load_scenario
+from ocl_sim.batch import envelope
+from ocl_sim.batch.envelope import validated_domains
 from ocl_sim.cli import app
+from ocl_sim.errors import ScenarioError
 from ocl_sim.paths import scenarios_dir
 from ocl_sim.spec.files import resolved_yaml
 
@@ -138,17 +143,14 @@ def test_validated_folder_of_runs_and_certificate(tmp_path, monkeypatch):
     assert domains == [] and any(
         n.startswith("annexB1: not validated: ") and "not a run folder" in n for n in notes
     )
+
     # what follows the verification (tested in tests/unit/test_results_integrity.py): the
     # verdict, the target and the scenario of a verified folder
-    import types
-
-    import ocl_sim.results.files
-
     def verified(folder, series=True):
         summary = json.loads((Path(folder) / "summary.json").read_text(encoding="utf-8"))
         return types.SimpleNamespace(summary=summary)
 
-    monkeypatch.setattr(ocl_sim.results.files, "read_run_folder", verified)
+    monkeypatch.setattr(envelope, "read_run_folder", verified)
     domains, notes = validated_domains(runs)
     assert domains == [] and "annexB1: not validated: 1 of 6 checks fail" in notes
     (runs / "annexB1" / "summary.json").write_text(json.dumps({"verdict": "pass"}))
@@ -164,9 +166,37 @@ def test_validated_folder_of_runs_and_certificate(tmp_path, monkeypatch):
     assert domains == [] and any("not the one summary.json" in n for n in notes)
 
 
-def test_validated_folder_must_exist(tmp_path):
-    from ocl_sim.errors import ScenarioError
+def test_one_implementation_for_envelope_and_certificate():
+    """The certificate's coverage and ocl envelope read one 10.3 (ocl_sim.assess.validity)."""
+    sc = load_scenario(scenarios_dir() / "annexB2.yaml").scenario
+    facts = scenario_facts(sc)
+    # the wave speed of the model's characteristics, the 5 % of the standards data
+    assert facts["contact_wave_speed_m_s"] == math.sqrt(27000 / 1.067)
+    cov = coverage([{"id": "annexB2", "kind": "line_test", "passed": True, "facts": facts}])
+    (d,) = cov["domains"]
+    assert d == domain_from_facts(facts, "annexB2")
+    assert d["max_speed_kmh"] == 302.0 + 3.6 * 0.05 * facts["contact_wave_speed_m_s"]
+    assert d["catenary"] == sc.catenary.name and d["pantographs_per_train"] == "more than one"
+    assert within_domain(facts, d) == []
 
+
+def test_domain_of_an_older_certificates_facts():
+    """Facts written before ``name``, ``catenary``, ``contact_strips`` … still give limits."""
+    old = {
+        "contact_wires": 1,
+        "stitch_wires": 0,
+        "speed_kmh": 300.0,
+        "contact_wave_speed_m_s": 120.0,
+        "n_pantographs": 1,
+        "pantograph_stages": [3],
+        "frequency_range_Hz": [0.0, 20.0],
+    }
+    d = domain_from_facts(old, "v")
+    assert d["messenger_wires"] == 1 and d["contact_strips"] == 1 and d["pantographs"] == []
+    assert d["max_speed_kmh"] == pytest.approx(321.6, abs=1e-12)
+
+
+def test_validated_folder_must_exist(tmp_path):
     with pytest.raises(ScenarioError, match="not a folder"):
         validated_domains(tmp_path / "missing")
     domains, notes = validated_domains(tmp_path)  # empty folder

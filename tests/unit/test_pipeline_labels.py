@@ -1,8 +1,9 @@
 """Mast labels carried into the uplift checks of Table B.47 (M13, M14) and B.40."""
 
+from ocl_sim.assess.checks import assess_line_test, labelled_uplift_mm
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.paths import scenarios_dir
-from ocl_sim.run.pipeline import _assess_line_test, _labelled_uplift_mm, support_labels
+from ocl_sim.run.geometry import support_labels
 
 
 def test_annexB2_labels_reach_the_support_names():
@@ -31,13 +32,13 @@ def test_uplift_checked_at_the_named_masts():
         {"support": "TL/14", "x_m": 356.04, "uplift_mm": 80.0, "label": "M14"},
         {"support": "TL/15", "x_m": 419.0, "uplift_mm": 99.0},
     ]
-    assert _labelled_uplift_mm({"uplift_at_supports": ups}, "uplift_M13_mm") == 50.0
-    assert _labelled_uplift_mm({"uplift_at_supports": ups}, "uplift_M99_mm") != 50.0  # NaN
-    checks = {c["quantity"]: c for c in _assess_line_test([_res(1, ups)], "B.47")}
+    assert labelled_uplift_mm({"uplift_at_supports": ups}, "uplift_M13_mm") == 50.0
+    assert labelled_uplift_mm({"uplift_at_supports": ups}, "uplift_M99_mm") != 50.0  # NaN
+    checks = {c["quantity"]: c for c in assess_line_test([_res(1, ups)], "B.47")}
     m13, m14 = checks["uplift_M13_mm"], checks["uplift_M14_mm"]
     # B.47 P1: 47 mm at M13, 52 mm at M14; Table 2: −10/+20 mm
     assert (m13["lower"], m13["upper"], m13["value"], m13["passed"]) == (37.0, 67.0, 50.0, True)
     assert (m14["lower"], m14["upper"], m14["value"], m14["passed"]) == (42.0, 72.0, 80.0, False)
     # B.40: the largest over the section's supports
-    b40 = {c["quantity"]: c for c in _assess_line_test([_res(1, ups)], "B.40")}
+    b40 = {c["quantity"]: c for c in assess_line_test([_res(1, ups)], "B.40")}
     assert b40["max_uplift_mm"]["value"] == 99.0

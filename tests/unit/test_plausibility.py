@@ -11,12 +11,21 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from ocl_sim.assess import advisories as adv
+from ocl_sim.assess import memory as mem
 from ocl_sim.assess import plausibility as pz
+from ocl_sim.assess import quantities as qty
+from ocl_sim.assess import result_sanity as rs
+from ocl_sim.assess.checks import UNTRUSTWORTHY, verdict
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.errors import ScenarioError
 from ocl_sim.model.compile import compile_model
 from ocl_sim.paths import scenarios_dir
-from ocl_sim.run import pipeline as pl
+from ocl_sim.report.text import report_text
+from ocl_sim.run.plan import plan_run
+from ocl_sim.run.prepare import prepare
+from ocl_sim.run.run import RunResult
+from ocl_sim.run.summary import build_summary
 from ocl_sim.spec.rules import scenario_problems
 
 SHIPPED = sorted(p.stem for p in scenarios_dir().glob("*.yaml"))
@@ -64,7 +73,7 @@ def _solver(**fields) -> tuple[str, str]:
 @pytest.fixture(autouse=True)
 def big_machine(monkeypatch):
     """A machine of 16 GiB unless a test says otherwise (the check reads the host)."""
-    monkeypatch.setattr(pz, "machine_memory_bytes", lambda: 16 * GIB)
+    monkeypatch.setattr(mem, "machine_memory_bytes", lambda: 16 * GIB)
 
 
 # -- located errors -------------------------------------------------------------------------------
@@ -128,7 +137,7 @@ def test_travel_per_step_beyond_the_shortest_dropper_bay_is_a_located_error(writ
 
 def test_holding_points_spacing_of_the_annex_a_line():
     sc = load_scenario(scenarios_dir() / "annexA_id1.yaml").scenario
-    assert pz.holding_points_spacing_m(sc) == pytest.approx(4.5)  # support to dropper 1
+    assert qty.holding_points_spacing_m(sc) == pytest.approx(4.5)  # support to dropper 1
 
 
 def test_a_million_newtons_is_a_located_error_not_a_column_cache_crash(write):
@@ -183,15 +192,15 @@ def test_ten_thousand_spans_beyond_the_machine_memory_is_a_located_error(write):
 
 def test_memory_rule_uses_the_machine_memory(write, monkeypatch):
     path = write(("uniform: {n_spans: 10}", "uniform: {n_spans: 10000}"))
-    monkeypatch.setattr(pz, "machine_memory_bytes", lambda: 4096 * GIB)
+    monkeypatch.setattr(mem, "machine_memory_bytes", lambda: 4096 * GIB)
     load_scenario(path)
-    monkeypatch.setattr(pz, "machine_memory_bytes", lambda: None)  # unknown: not checked
+    monkeypatch.setattr(mem, "machine_memory_bytes", lambda: None)  # unknown: not checked
     load_scenario(path)
 
 
 def test_real_machine_memory_function_returns_bytes(monkeypatch):
     monkeypatch.undo()
-    n = pz.machine_memory_bytes()
+    n = mem.machine_memory_bytes()
     assert n is None or n > 2**28
 
 
@@ -220,13 +229,13 @@ def test_memory_estimate_matches_the_model_and_the_plan(name):
     """DOFs within 10 % of the compiled model, steps within 0.1 % of the plan; under 0.5 GiB."""
     sc = load_scenario(scenarios_dir() / f"{name}.yaml").scenario
     model = compile_model(sc)
-    plan = pl.plan_run(model, sc)
-    est = pz.memory_estimate(sc)
+    plan = plan_run(model, sc)
+    est = mem.memory_estimate(sc)
     assert est.n_dof == pytest.approx(model.n_dof, rel=0.10)
     assert est.n_steps == pytest.approx(plan.duration_s / sc.solver.time_step_s, rel=1e-3)
     assert not est.full_width_columns
     assert est.total_bytes < 0.5 * GIB
-    assert pz.memory_problems(sc, available_bytes=GIB) == []
+    assert mem.memory_problems(sc, available_bytes=GIB) == []
 
 
 def test_column_window_is_predicted_wide_only_for_fine_meshes_or_long_steps():
@@ -236,7 +245,7 @@ def test_column_window_is_predicted_wide_only_for_fine_meshes_or_long_steps():
 
     def wide(**solver):
         s = sc.model_copy(update={"solver": sc.solver.model_copy(update=solver)})
-        return pz.memory_estimate(s).full_width_columns
+        return mem.memory_estimate(s).full_width_columns
 
     assert not wide()
     assert wide(element_length_m=0.05)
@@ -250,8 +259,8 @@ def test_no_shipped_scenario_gets_a_plausibility_advisory_or_error(name):
     assert pz.plausibility_problems(sc) == []
     model = compile_model(sc)
     assert np.isfinite(model.droppers.stiffness_tension_N_m).all()  # the dropper rule looked
-    assert pz.plan_advisories(model, sc) == ()
-    plan = pl.plan_run(model, sc)
+    assert adv.plan_advisories(model, sc) == ()
+    plan = plan_run(model, sc)
     assert not [a for a in plan.advisories if not a.startswith(("short run-in", "coarse"))]
 
 
@@ -262,37 +271,37 @@ def _at_speed(sc, kmh):
 def test_speed_above_seven_tenths_of_c_is_an_advisory_in_the_plan():
     sc = load_scenario(scenarios_dir() / "annexA_id1.yaml").scenario
     model = compile_model(sc)
-    assert pz.speed_advisories(_at_speed(sc, 320)) == ()  # v/c 0.696 (combination 2)
+    assert adv.speed_advisories(_at_speed(sc, 320)) == ()  # v/c 0.696 (combination 2)
     fast = _at_speed(sc, 330)
-    (note,) = pz.speed_advisories(fast)
+    (note,) = adv.speed_advisories(fast)
     assert "0.718 of c" in note and "459.6 km/h" in note and "0.7 c (322 km/h)" in note
-    assert note in pl.plan_run(model, fast).advisories
+    assert note in plan_run(model, fast).advisories
 
 
 def test_estimated_uplift_is_below_the_annex_a_elasticity():
     """F L/(4 ΣT) at v = 0: 0.362 mm/N, Table A.2's mid-span elasticity is 0.400 mm/N."""
     sc = _at_speed(load_scenario(scenarios_dir() / "annexA_id1.yaml").scenario, 1e-9)
-    assert pz.estimated_uplift_m(sc, 1.0) * 1e3 == pytest.approx(55 / (4 * 38000) * 1e3)
-    assert pz.estimated_uplift_m(sc, 1.0) * 1e3 < 0.400
+    assert adv.estimated_uplift_m(sc, 1.0) * 1e3 == pytest.approx(55 / (4 * 38000) * 1e3)
+    assert adv.estimated_uplift_m(sc, 1.0) * 1e3 < 0.400
 
 
 def test_force_lifting_the_wire_above_the_system_height_is_an_advisory(write):
     path = write(("mean_contact_force_N: 143", "mean_contact_force_N: 5000"))
     sc = load_scenario(path).scenario  # valid: an advisory, not an error
-    (note,) = pz.uplift_advisories(sc)
+    (note,) = adv.uplift_advisories(sc)
     assert "5000 N" in note and "2.82 m" in note and "1.20 m" in note
-    assert note in pl.plan_run(compile_model(sc), sc).advisories
-    assert pz.uplift_advisories(load_scenario(write(name="ok")).scenario) == ()
+    assert note in plan_run(compile_model(sc), sc).advisories
+    assert adv.uplift_advisories(load_scenario(write(name="ok")).scenario) == ()
 
 
 def test_dropper_bound_is_the_ten_percent_elasticity_rise():
     """At k_min the dropper raises the local compliance by exactly 10 % (Table 1)."""
     tc, tu, s1, s2 = 22000.0, 16000.0, 5.75, 5.75
-    k = pz.dropper_stiffness_min_N_m(tc, tu, s1, s2)
+    k = adv.dropper_stiffness_min_N_m(tc, tu, s1, s2)
     a, b = tc * (1 / s1 + 1 / s2), tu * (1 / s1 + 1 / s2)
     assert (a + b) / (a + k * b / (k + b)) == pytest.approx(1.1)
     assert k == pytest.approx(20.2e3, rel=0.01)
-    assert pz.dropper_stiffness_min_N_m(22000.0, 2000.0, 5.0, 5.0) == 0.0  # weak upper wire
+    assert adv.dropper_stiffness_min_N_m(22000.0, 2000.0, 5.0, 5.0) == 0.0  # weak upper wire
 
 
 def test_soft_droppers_get_an_advisory():
@@ -300,12 +309,12 @@ def test_soft_droppers_get_an_advisory():
     model = compile_model(sc)
     d = model.droppers
     soft = replace(model, droppers=replace(d, stiffness_tension_N_m=np.full(d.count, 1e-6)))
-    (note,) = pz.dropper_stiffness_advisories(soft)
+    (note,) = adv.dropper_stiffness_advisories(soft)
     assert note.startswith(f"{d.count} dropper(s) far softer") and "1e-06 N/m" in note
-    assert note in pl.plan_run(soft, sc).advisories
+    assert note in plan_run(soft, sc).advisories
     # the shipped droppers are 8.6 times stiffer than needed at least (197 kN/m vs 23 kN/m)
     stiff = replace(model, droppers=replace(d, stiffness_tension_N_m=d.stiffness_tension_N_m / 8))
-    assert pz.dropper_stiffness_advisories(stiff) == ()
+    assert adv.dropper_stiffness_advisories(stiff) == ()
 
 
 # -- result sanity --------------------------------------------------------------------------------
@@ -328,7 +337,7 @@ def test_pinned_results_of_the_shipped_scenarios_are_trustworthy(name):
     model = compile_model(load_scenario(scenarios_dir() / f"{name}.yaml").scenario)
     results = _reference_results(case)
     assert all(r["uplift_at_supports"] for r in results)
-    assert pz.result_sanity_reasons(results, model) == []
+    assert rs.result_sanity_reasons(results, model) == []
 
 
 @pytest.fixture(scope="module")
@@ -351,20 +360,20 @@ def _result(uplift_mm=45.0, loss=0.0, **kw):
 
 
 def test_uplift_above_the_system_height_is_untrustworthy(short_model):
-    assert pz.result_sanity_reasons([_result(1199.0)], short_model) == []
-    (reason,) = pz.result_sanity_reasons([_result(7197.0)], short_model)
+    assert rs.result_sanity_reasons([_result(1199.0)], short_model) == []
+    (reason,) = rs.result_sanity_reasons([_result(7197.0)], short_model)
     assert "7197 mm at support uniform/5" in reason and "(1200 mm)" in reason
 
 
 def test_contact_loss_beyond_the_bound_is_untrustworthy(short_model):
-    assert pz.CONTACT_LOSS_BOUND_PCT == pytest.approx(15.866, abs=1e-3)  # 100·Φ(−1)
-    assert pz.result_sanity_reasons([_result(loss=15.0)], short_model) == []
-    (reason,) = pz.result_sanity_reasons([_result(loss=23.0)], short_model)
+    assert rs.CONTACT_LOSS_BOUND_PCT == pytest.approx(15.866, abs=1e-3)  # 100·Φ(−1)
+    assert rs.result_sanity_reasons([_result(loss=15.0)], short_model) == []
+    (reason,) = rs.result_sanity_reasons([_result(loss=23.0)], short_model)
     assert "23.0 %" in reason
 
 
 def test_non_finite_result_is_untrustworthy(short_model):
-    (reason,) = pz.result_sanity_reasons([_result(std_N=float("nan"))], short_model)
+    (reason,) = rs.result_sanity_reasons([_result(std_N=float("nan"))], short_model)
     assert "std_N" in reason
 
 
@@ -385,9 +394,9 @@ PASSED = [
 
 
 def test_untrustworthy_overrides_pass_and_fail():
-    assert pl.verdict(PASSED) == "pass"
-    assert pl.verdict(PASSED, reasons=["x"]) == pl.UNTRUSTWORTHY == "untrustworthy"
-    assert pl.verdict([], reasons=["x"], strict=True) == "untrustworthy"
+    assert verdict(PASSED) == "pass"
+    assert verdict(PASSED, reasons=["x"]) == UNTRUSTWORTHY == "untrustworthy"
+    assert verdict([], reasons=["x"], strict=True) == "untrustworthy"
 
 
 @pytest.fixture(scope="module")
@@ -395,7 +404,7 @@ def short_prep(tmp_path_factory, short_scenario_factory):
     path = tmp_path_factory.mktemp("p") / "short.yaml"
     path.write_text(short_scenario_factory(), encoding="utf-8")
     loaded = load_scenario(path)
-    return loaded, pl.prepare(loaded.scenario)
+    return loaded, prepare(loaded.scenario)
 
 
 def _fake_result(uplift_mm: float) -> dict:
@@ -412,12 +421,12 @@ def _fake_result(uplift_mm: float) -> dict:
 )
 def test_summary_verdict_and_exit_status(short_prep, uplift_mm, verdict, code):
     loaded, prep = short_prep
-    summary = pl.build_summary(loaded, prep, [_fake_result(uplift_mm)], PASSED, [143.0], 1)
+    summary = build_summary(loaded, prep, [_fake_result(uplift_mm)], PASSED, [143.0], 1)
     assert summary["verdict"] == summary["verdict_strict"] == verdict
     assert summary["trustworthy"] is (verdict != "untrustworthy")
     assert len(summary["untrustworthy_reasons"]) == (verdict == "untrustworthy")
-    result = pl.RunResult(Path("."), summary, None, None, 1)
+    result = RunResult(Path("."), summary, None, None, 1)
     assert result.exit_code == code
-    text = pl.report_text(summary)
+    text = report_text(summary)
     assert f"verdict: {verdict}" in text
     assert ("untrustworthy: pantograph 1: uplift 7197 mm" in text) is (code == 3)

@@ -9,16 +9,9 @@ import json
 import pytest
 
 from ocl_sim.errors import ScenarioError
-from ocl_sim.results.files import (
-    BOUND_FILES,
-    MANIFEST_NAME,
-    PANTOGRAPH_KEYS,
-    SUMMARY_KEYS,
-    file_sha256,
-    read_run_folder,
-    summary_problems,
-    write_manifest,
-)
+from ocl_sim.results.manifest import BOUND_FILES, MANIFEST_NAME, file_sha256, write_manifest
+from ocl_sim.results.summary import PANTOGRAPH_KEYS, SUMMARY_KEYS, summary_problems
+from ocl_sim.run.folder import read_run_folder
 
 
 def _pantograph(index):

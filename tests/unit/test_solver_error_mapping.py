@@ -1,9 +1,11 @@
 """A full column cache (too many droppers slack at once) is a solver error with advice, exit 3."""
 
+from types import SimpleNamespace
+
 import pytest
 
 from ocl_sim.errors import SolverError
-from ocl_sim.run import pipeline
+from ocl_sim.run import prepare
 from ocl_sim.solve.banded import ColumnCacheFullError
 
 
@@ -11,7 +13,16 @@ def test_a_full_column_cache_is_a_solver_error_with_advice(monkeypatch):
     def full(*args, **kwargs):
         raise ColumnCacheFullError("column cache too small for the columns of one time step")
 
-    monkeypatch.setattr(pipeline, "_simulate", full)
-    prep = type("Prep", (), {"equilibrium": None})()
+    # the solver and the train it gets, replaced where simulate_scenario looks them up
+    monkeypatch.setattr(prepare, "simulate", full)
+    monkeypatch.setattr(prepare, "pantograph_inputs", lambda *a, **k: [])
+    prep = SimpleNamespace(
+        scenario=None,
+        equilibrium=SimpleNamespace(model=None, dropper_reference_tension_N=None, w_m=None),
+        plan=SimpleNamespace(speed_m_s=1.0, duration_s=1.0),
+        settings=None,
+        supports=[],
+        probes=[],
+    )
     with pytest.raises(SolverError, match="operation.train"):
-        pipeline.simulate_scenario(prep)
+        prepare.simulate_scenario(prep)

@@ -9,8 +9,9 @@ from pathlib import Path
 
 import pytest
 
-from ocl_sim.results import atomic
-from ocl_sim.results.atomic import atomic_folder, clean_stale, stale_temporaries, write_text_atomic
+from ocl_sim.results import atomic, locks
+from ocl_sim.results.atomic import atomic_folder, write_text_atomic
+from ocl_sim.results.locks import clean_stale, stale_temporaries
 
 FILES = ("scenario.resolved.yaml", "summary.json", "timeseries.h5", "report.txt")
 WRITERS, ROUNDS = 8, 25
@@ -150,7 +151,7 @@ def test_only_folders_of_this_host_with_a_dead_pid_and_no_lock_are_stale(tmp_pat
     gone = ctx.Process(target=os.getpid)
     gone.start()
     gone.join(30)
-    tag = atomic.host_tag()
+    tag = locks.host_tag()
     names = {
         "dead": f".tmp-case-{tag}.{gone.pid}.0123abcd",
         "other_host": f".tmp-case-{'0' * 8 if tag != '0' * 8 else '1' * 8}.{gone.pid}.0123abcd",
@@ -161,7 +162,7 @@ def test_only_folders_of_this_host_with_a_dead_pid_and_no_lock_are_stale(tmp_pat
     }
     for name in names.values():
         (tmp_path / name).mkdir()
-    fd = atomic._lock(tmp_path / names["locked"])  # as a writer in another pid namespace
+    fd = locks.lock_folder(tmp_path / names["locked"])  # as a writer in another pid namespace
     try:
         if fd is None:
             pytest.fail("flock on a folder is not available here")

@@ -7,7 +7,7 @@ import pytest
 
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.model.compile import equivalent_radius_m
-from ocl_sim.run.pipeline import prepare
+from ocl_sim.run.prepare import prepare
 
 ROOT = Path(__file__).resolve().parents[3]
 

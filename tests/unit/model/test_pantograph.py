@@ -7,16 +7,18 @@ import pytest
 import yaml
 
 from ocl_sim.model.pantograph import (
-    bump_stop_force_N,
     connection_matrix,
-    friction_force_N,
-    friction_force_stick_N,
     mean_contact_force_N,
     natural_frequencies_Hz,
     pantograph_chain,
     pantograph_matrices,
     static_displacements_m,
     uplift_force_for_mean,
+)
+from ocl_sim.model.pantograph_laws import (
+    bump_stop_force_N,
+    friction_force_N,
+    friction_force_stick_N,
 )
 from ocl_sim.spec.pantograph import PantographSpec
 

@@ -94,6 +94,26 @@ def test_amplitude_spectrum_reads_tone_amplitudes():
     assert amplitude[np.argmin(abs(f - 12.0))] == pytest.approx(A_HIGH, rel=EXACT_RTOL)
 
 
+@pytest.mark.parametrize("n", [1000, 1001])
+def test_amplitude_spectrum_at_and_below_nyquist(n):
+    # A cos(2π f_k t) with a whole number of periods gives A at its bin, the last bin included:
+    # for even n that is the Nyquist bin f = 1/(2Δt), where A cos(π n) = A (−1)^n and
+    # X_{n/2} = n A (no mirror image, so |X|/n and not 2|X|/n); for odd n the last bin k = (n−1)/2
+    # lies below Nyquist and has its mirror like any other.
+    dt_s, A = 1e-3, 7.0
+    k_last = n // 2
+    t = np.arange(n) * dt_s
+    for k in (3, n // 4, k_last):
+        f_k = k / (n * dt_s)
+        f, amplitude = amplitude_spectrum(A * np.cos(2 * np.pi * f_k * t), dt_s)
+        assert f[k] == pytest.approx(f_k, rel=1e-12)
+        assert amplitude[k] == pytest.approx(A, rel=1e-9), (n, k)
+        others = np.delete(amplitude, k)
+        assert np.all(others < 1e-9 * A)
+    if n % 2 == 0:
+        assert f[-1] == pytest.approx(0.5 / dt_s)
+
+
 def test_invalid_inputs():
     with pytest.raises(ValueError, match="shape"):
         band_std(np.zeros(100), 1e-3, [0.0, 5.0, 20.0])

@@ -17,7 +17,7 @@ def short_scenario_file(tmp_path_factory, short_scenario_factory) -> Path:
 def short_run(short_scenario_file, tmp_path_factory):
     """``run_scenario`` of the short scenario: the RunResult (folder with report.html)."""
     from ocl_sim.assess.inputs import load_scenario
-    from ocl_sim.run.pipeline import run_scenario
+    from ocl_sim.run.run import run_scenario
 
     out = tmp_path_factory.mktemp("runs")
     return run_scenario(load_scenario(short_scenario_file), out, progress=False)

@@ -1,9 +1,22 @@
 """Pieces of `ocl certify`: cases of the suite, verdict, clause 10.3 coverage, the HTML."""
 
+import json
 import re
 
+import numpy as np
+import pytest
+
+from ocl_sim.assess.validity import coverage
 from ocl_sim.batch import certify
-from ocl_sim.report.run import machine_identity, tool_identity
+from ocl_sim.report.certificate import (
+    certificate_json_text,
+    inputs_section,
+    process_section,
+    render_certificate_html,
+    run_entry_fields,
+    static_entry_fields,
+)
+from ocl_sim.report.identity import machine_identity, tool_identity
 
 
 def _case(cid, kind, passed, speed=300.0, n=1, verdict=None):
@@ -83,14 +96,14 @@ def test_coverage_from_passed_line_tests_only():
         _case("annexB2", "line_test", False, speed=302.0, n=2),
         _case("annexA_id1", "reference_model", True),
     ]
-    cov = certify.coverage(cases)
+    cov = coverage(cases)
     assert cov["validated"] and cov["desktop_assessment_passed"]
     assert [d["validated_by"] for d in cov["domains"]] == ["annexB1"]
     d = cov["domains"][0]
     assert abs(d["max_speed_kmh"] - (300.0 + 3.6 * 0.05 * 120.0)) < 1e-9  # 10.3.4
     assert d["pantographs_per_train"] == "one"
     assert d["frequency_range_Hz"] == [0.0, 20.0]
-    none = certify.coverage([_case("annexB1", "line_test", False)])
+    none = coverage([_case("annexB1", "line_test", False)])
     assert not none["validated"] and none["domains"] == []
 
 
@@ -103,10 +116,10 @@ def _cert(cases):
         "machine": machine_identity(),
         "jobs": 2,
         "wall_time_s": 1.0,
-        "process": certify._process(cases),
-        "coverage": certify.coverage(cases),
+        "process": process_section(cases, certify.STAGES),
+        "coverage": coverage(cases),
         "cases": cases,
-        "inputs": certify._inputs(cases),
+        "inputs": inputs_section(cases),
     }
 
 
@@ -123,7 +136,7 @@ def test_certificate_html_sections_and_verdict():
                 "span": {"index": 15, "tension_length": "u"},
                 "max_abs_deviation": {"elasticity": 0.01},
             }
-    html = certify.render_certificate_html(_cert(cases))
+    html = render_certificate_html(_cert(cases))
     for section in ("header", "verdict", "tool", "process", "coverage", "inputs"):
         assert f'id="{section}"' in html
     assert "OVERALL VERDICT: FAIL" in html
@@ -134,7 +147,7 @@ def test_certificate_html_sections_and_verdict():
     assert 'href="annexA_id1/report.html"' in html
     assert "cd" * 32 in html and "ab" * 32 in html
     assert "<script" not in html and not re.search(r"\ssrc=", html)
-    ok = certify.render_certificate_html(_cert([_case("annexB1", "line_test", True)]))
+    ok = render_certificate_html(_cert([_case("annexB1", "line_test", True)]))
     assert "OVERALL VERDICT: PASS" in ok
 
 
@@ -149,7 +162,7 @@ def test_certificate_shows_the_strict_count_beside_the_rounded_one():
         ],
     )
     old = _case("annexB1", "line_test", True)  # an entry without the new keys still renders
-    html = certify.render_certificate_html(_cert([case, old]))
+    html = render_certificate_html(_cert([case, old]))
     assert "checks passed at printed precision</th><th>strict</th>" in html
     assert "<td>3/3</td>" in html and "2/3 †" in html
     assert "passes only at the printed precision:</b> mean_force_N pantograph 2: 168.90" in html
@@ -160,3 +173,70 @@ def test_certificate_shows_the_strict_count_beside_the_rounded_one():
 def test_certificate_keys():
     cert = _cert([_case("annexB1", "line_test", True)])
     assert set(certify.CERTIFICATE_KEYS) <= set(cert)
+
+
+def test_entry_fields_of_a_static_check_and_of_a_run():
+    checks = [
+        {"quantity": "elasticity", "x_m": 4.5, "value": 0.2, "reference": 0.21, "passed": True},
+        {
+            "quantity": "elasticity",
+            "x_m": 10.25,
+            "value": 0.3,
+            "reference": 0.25,
+            "passed": False,
+            "tolerance": "±10 %",
+        },
+    ]
+    result = {"checks": checks, "verdict": "fail", "force_N": 200.0, "span": {"index": 15}}
+    f = static_entry_fields(result, "A.2")
+    assert f["table"] == "Table A.2, Table 1" and f["verdict"] == "fail"
+    assert (f["checks_total"], f["checks_passed"], f["checks_passed_strict"]) == (2, 1, 1)
+    assert f["failed"] == ["elasticity at 10.25 m: 0.3 vs 0.25 (±10 %)"]
+    assert f["key_figures"]["max_abs_deviation"]["elasticity"] == pytest.approx(0.05)
+    summary = {
+        "verdict": "fail",
+        "verdict_strict": "fail",
+        "input_sha256": "ab" * 32,
+        "filter": {"cutoff_Hz": 20.0},
+        "pantographs": [dict(_case("x", "line_test", True)["key_figures"][0], index=1)],
+        "checks": [
+            {
+                "quantity": "mean_force_N",
+                "pantograph": 1,
+                "clause": "11.4, Table A.6",
+                "value": 168.9,
+                "lower": 169.0,
+                "upper": 169.0,
+                "passed": True,
+                "shown": 169.0,
+                "passed_strict": False,
+            },
+            {
+                "quantity": "std_N",
+                "pantograph": 1,
+                "clause": "11.4, Table A.6",
+                "value": 40.0,
+                "lower": 31.9,
+                "upper": 34.8,
+                "passed": False,
+                "shown": 40.0,
+                "passed_strict": False,
+            },
+        ],
+    }
+    r = run_entry_fields(summary)
+    assert r["table"] == "11.4, Table A.6" and r["verdict_strict"] == "fail"
+    assert (r["checks_total"], r["checks_passed"], r["checks_passed_strict"]) == (2, 1, 0)
+    assert r["failed"] == ["std_N pantograph 1: 40.00 not in [31.9, 34.8]"]
+    assert r["passed_only_at_printed_precision"][0].startswith(
+        "mean_force_N pantograph 1: 168.90 shows as 169,"
+    )
+    assert r["key_figures"][0]["pantograph"] == 1 and r["filter"] == {"cutoff_Hz": 20.0}
+
+
+def test_certificate_json_writes_non_finite_numbers_as_null():
+    text = certificate_json_text(
+        {"a": float("nan"), "b": [np.float64(1.5), np.int64(2), float("inf")], "c": {"d": 1}}
+    )
+    assert json.loads(text) == {"a": None, "b": [1.5, 2, None], "c": {"d": 1}}
+    assert text.endswith("}\n")

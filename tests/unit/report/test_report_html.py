@@ -4,7 +4,7 @@ import re
 
 import pytest
 
-from ocl_sim.results.files import read_summary
+from ocl_sim.results.summary import read_summary
 
 
 @pytest.fixture(scope="module")

@@ -1,20 +1,14 @@
-"""Pieces of the report: spectrum, decimation, limits, identity, fallback elasticity."""
+"""Pieces of the report: decimation, limits, identity, fallback elasticity (the spectrum is
+:func:`ocl_sim.post.bands.amplitude_spectrum`, tested in tests/unit/post/test_bands.py)."""
 
 import numpy as np
 
 from ocl_sim.assess.inputs import load_scenario
+from ocl_sim.report import identity
 from ocl_sim.report import run as report
+from ocl_sim.report.figures import decimate
+from ocl_sim.report.static import static_for_report
 from ocl_sim.report.templating import number
-
-
-def test_amplitude_spectrum_of_a_sine():
-    dt = 1e-3
-    t = np.arange(4000) * dt
-    f, a = report.force_spectrum(150.0 + 12.0 * np.sin(2 * np.pi * 5.0 * t), dt)
-    k = int(np.argmax(a))
-    assert abs(f[k] - 5.0) < 1e-9
-    assert abs(a[k] - 12.0) < 1e-6
-    assert a[0] == 0.0
 
 
 def test_decimation_keeps_the_peaks():
@@ -22,7 +16,7 @@ def test_decimation_keeps_the_peaks():
     y = np.sin(40 * x)
     y[12345] = 9.0
     y[67890] = -9.0
-    xs, ys = report._decimate(x, y, n_max=1000)
+    xs, ys = decimate(x, y, n_max=1000)
     assert xs.size <= 1002
     assert ys.max() == 9.0 and ys.min() == -9.0
     assert np.all(np.diff(xs) >= 0)
@@ -35,12 +29,12 @@ def test_limits_text():
 
 
 def test_tool_identity():
-    t = report.tool_identity()
+    t = identity.tool_identity()
     assert t["name"] == "ocl-sim"
     assert t["python"].count(".") == 2
-    assert set(report.LIBRARIES) <= set(t["libraries"])
+    assert set(identity.LIBRARIES) <= set(t["libraries"])
     assert "git_commit" in t
-    m = report.machine_identity()
+    m = identity.machine_identity()
     assert m["cpu_count"] >= 1 and m["platform"]
 
 
@@ -53,7 +47,7 @@ def test_number_filter():
 def test_elasticity_without_a_static_table(tmp_path, short_scenario_factory):
     path = tmp_path / "nostatic.yaml"
     path.write_text(short_scenario_factory("nostatic", static=False), encoding="utf-8")
-    result, note = report.static_for_report(load_scenario(path).scenario)
+    result, note = static_for_report(load_scenario(path).scenario)
     assert result is not None, note
     assert result["checks"] == [] and result["verdict"] == "none"
     assert len(result["elasticity_curve"]) > 50

@@ -1,7 +1,7 @@
 """report.html shows an ``untrustworthy`` verdict with its reasons (issue 13, item 2)."""
 
 from ocl_sim.assess.inputs import load_scenario
-from ocl_sim.run import pipeline as pl
+from ocl_sim.run.prepare import prepare
 
 
 def test_a_real_short_run_is_trustworthy(short_run):
@@ -24,7 +24,7 @@ def test_untrustworthy_verdict_and_reasons_in_the_report(short_run, short_scenar
         "untrustworthy_reasons": [reason],
     }
     loaded = load_scenario(short_scenario_file)
-    html = render_run_report(loaded, pl.prepare(loaded.scenario), summary, short_run.series)
+    html = render_run_report(loaded, prepare(loaded.scenario), summary, short_run.series)
     block = html.split('id="verdict"', 1)[1].split("</section>", 1)[0]
     assert "VERDICT: UNTRUSTWORTHY" in block and "VERDICT: PASS" not in block
     assert "uplift 7197 mm at support uniform/5 &lt;b&gt;" in block  # escaped

@@ -15,7 +15,7 @@ import pytest
 import yaml
 
 from ocl_sim.spec.kinds import KINDS
-from ocl_sim.standards.tables import static_reference
+from ocl_sim.standards.static_tables import static_reference
 
 ROOT = Path(__file__).resolve().parents[3]
 COMPONENTS = ROOT / "scenarios" / "components"
@@ -200,7 +200,7 @@ def test_pantograph_matches_table_a5(column, name):
 
 
 def test_shipped_solver_damping_is_that_of_a21():
-    from ocl_sim.standards.tables import rayleigh_damping
+    from ocl_sim.standards.reference_model import rayleigh_damping
 
     damping = yaml.safe_load((COMPONENTS / "solver" / "default.yaml").read_text())["damping"]
     ref = rayleigh_damping()

@@ -13,7 +13,8 @@ from ocl_sim.model.components import (
 )
 from ocl_sim.model.geometry import SupportLayout, TensionLengthLayout, expand_span
 from ocl_sim.model.pantograph import BumpStop
-from ocl_sim.solve.dynamic import DynamicSettings, PantographInput, simulate
+from ocl_sim.solve.dynamic import simulate
+from ocl_sim.solve.settings import DynamicSettings, PantographInput
 
 
 def _rigid_line_with_step(step_m, step_x=10.0, length=150.0):

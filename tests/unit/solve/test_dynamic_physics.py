@@ -27,8 +27,10 @@ from ocl_sim.model.geometry import (
     expand_span,
     uniform_tension_length,
 )
-from ocl_sim.solve.dynamic import DynamicSettings, LineSystem, PantographInput, simulate
+from ocl_sim.solve.dynamic import simulate
 from ocl_sim.solve.equilibrium import solve_equilibrium
+from ocl_sim.solve.line_system import LineSystem
+from ocl_sim.solve.settings import DynamicSettings, PantographInput
 
 T_N, MASS_KG_M, SPAN_M = 20000.0, 1.35, 100.0
 C_M_S = np.sqrt(T_N / MASS_KG_M)

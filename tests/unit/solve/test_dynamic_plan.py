@@ -3,11 +3,28 @@
 import numpy as np
 import pytest
 
+from ocl_sim.assess.checks import (
+    REFERENCE_KEYS,
+    assess,
+    check_counts,
+    compare_reference,
+    verdict,
+    with_strict,
+)
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.errors import ModelError
 from ocl_sim.model.compile import compile_model
 from ocl_sim.paths import scenarios_dir
-from ocl_sim.run import pipeline as pl
+from ocl_sim.report.text import report_text
+from ocl_sim.run.geometry import support_points
+from ocl_sim.run.plan import (
+    ADVISORY_RUN_IN_SPANS,
+    END_CLEARANCE_SPANS,
+    MIN_RUN_IN_SPANS,
+    TAIL_S,
+    plan_run,
+)
+from ocl_sim.run.prepare import prepare, simulate_scenario
 
 SCENARIOS = scenarios_dir()
 
@@ -20,13 +37,13 @@ def id1():
 
 def test_plan_of_annex_a_id1(id1):
     sc, model = id1
-    plan = pl.plan_run(model, sc)
+    plan = plan_run(model, sc)
     assert plan.section_m == (1100.0, 1650.0)  # middle 10 of 50 spans of 55 m (11.3)
     assert plan.x0_m == (227.5, 27.5)  # rearmost in the middle of the first span
-    assert min(plan.run_in_m) >= pl.MIN_RUN_IN_SPANS * 55.0
-    assert plan.end_clearance_m >= pl.END_CLEARANCE_SPANS * 55.0
+    assert min(plan.run_in_m) >= MIN_RUN_IN_SPANS * 55.0
+    assert plan.end_clearance_m >= END_CLEARANCE_SPANS * 55.0
     v = 275 / 3.6
-    assert plan.x0_m[1] + v * plan.duration_s == pytest.approx(1650.0 + v * pl.TAIL_S)
+    assert plan.x0_m[1] + v * plan.duration_s == pytest.approx(1650.0 + v * TAIL_S)
 
 
 def test_short_line_is_refused(id1):
@@ -39,7 +56,7 @@ def test_short_line_is_refused(id1):
         }
     )
     with pytest.raises(ModelError, match="too short"):
-        pl.plan_run(compile_model(short), short)
+        plan_run(compile_model(short), short)
 
 
 def _with_spans(sc, n_spans):
@@ -50,52 +67,52 @@ def _with_spans(sc, n_spans):
 def test_short_run_in_gets_an_advisory(id1):
     """Clause 8: below 10 spans of run-in the plan notes it (docs/validation.md 2.3), above not."""
     sc, model = id1
-    assert pl.plan_run(model, sc).advisories == ()  # 50 spans: 872.5 m = 15.9 spans
+    assert plan_run(model, sc).advisories == ()  # 50 spans: 872.5 m = 15.9 spans
     short = _with_spans(sc, 26)  # section from 440 m, the leading pantograph from 227.5 m
-    plan = pl.plan_run(compile_model(short), short)
-    assert min(plan.run_in_m) / 55.0 < pl.ADVISORY_RUN_IN_SPANS
+    plan = plan_run(compile_model(short), short)
+    assert min(plan.run_in_m) / 55.0 < ADVISORY_RUN_IN_SPANS
     (note,) = plan.advisories
     assert "short run-in" in note and "212 m (3.9 spans of 55 m)" in note
 
 
 def test_support_points_name_every_steady_arm(id1):
     _, model = id1
-    pts = pl.support_points(model)
+    pts = support_points(model)
     assert len(pts) == 49  # the supports between the two anchors of 50 spans
     assert pts[0][0] == "uniform/2" and pts[0][2] == 55.0
 
 
 def test_assess_reference_ranges_at_printed_precision(id1):
     sc, _ = id1
-    from ocl_sim.standards.tables import reference_ranges
+    from ocl_sim.standards.dynamic_tables import reference_ranges
 
     ranges = reference_ranges(1)
     res = []
     for p in (1, 2):
-        r = {key: float(np.mean(ranges[p][q])) for q, key in pl._REFERENCE_KEYS.items()}
+        r = {key: float(np.mean(ranges[p][q])) for q, key in REFERENCE_KEYS.items()}
         r["index"] = p
         res.append(r)
-    checks = pl.assess(res, sc)
+    checks = assess(res, sc)
     assert checks and all(c["passed"] for c in checks)
-    assert pl.verdict(checks) == "pass"
+    assert verdict(checks) == "pass"
     res[0]["std_N"] = 34.84  # printed range 31.9 to 34.8: 34.84 shows as 34.8
-    assert all(c["passed"] for c in pl.assess(res, sc))
+    assert all(c["passed"] for c in assess(res, sc))
     res[0]["std_N"] = 34.86
-    failed = [c for c in pl.assess(res, sc) if not c["passed"]]
+    failed = [c for c in assess(res, sc) if not c["passed"]]
     assert [(c["quantity"], c["pantograph"]) for c in failed] == [("sigma_N", 1)]
-    assert pl.verdict(pl.assess(res, sc)) == "fail"
+    assert verdict(assess(res, sc)) == "fail"
     res[0]["std_N"] = 33.0
     res[1]["contact_loss_pct"] = 0.01  # any loss fails the 0 % of Table A.6
-    assert not all(c["passed"] for c in pl.assess(res, sc))
+    assert not all(c["passed"] for c in assess(res, sc))
 
 
 def _id1_mid_results():
-    from ocl_sim.standards.tables import reference_ranges
+    from ocl_sim.standards.dynamic_tables import reference_ranges
 
     ranges = reference_ranges(1)
     res = []
     for p in (1, 2):
-        r = {key: float(np.mean(ranges[p][q])) for q, key in pl._REFERENCE_KEYS.items()}
+        r = {key: float(np.mean(ranges[p][q])) for q, key in REFERENCE_KEYS.items()}
         r["index"] = p
         res.append(r)
     return res
@@ -107,7 +124,7 @@ def test_assess_keeps_the_strict_comparison_beside_the_rounded_one(id1):
     res = _id1_mid_results()
     res[0]["min_N"] = 86.32
     res[0]["std_N"] = 33.0  # clearly inside 31.9 to 34.8
-    checks = {(c["quantity"], c["pantograph"]): c for c in pl.assess(res, sc)}
+    checks = {(c["quantity"], c["pantograph"]): c for c in assess(res, sc)}
     fmin = checks[("min_force_N", 1)]
     assert fmin["value"] == 86.32 and fmin["shown"] == 86.0
     assert fmin["passed"] is True and fmin["passed_strict"] is False
@@ -115,15 +132,15 @@ def test_assess_keeps_the_strict_comparison_beside_the_rounded_one(id1):
     assert sigma["passed"] is True and sigma["passed_strict"] is True and sigma["shown"] == 33.0
     for c in checks.values():
         assert {"shown", "passed_strict"} <= set(c)
-    assert pl.verdict(list(checks.values())) == "pass"
-    assert pl.verdict(list(checks.values()), strict=True) == "fail"
-    counts = pl.check_counts(list(checks.values()))
+    assert verdict(list(checks.values())) == "pass"
+    assert verdict(list(checks.values()), strict=True) == "fail"
+    counts = check_counts(list(checks.values()))
     assert counts == {"checks_total": 18, "checks_passed": 18, "checks_passed_strict": 17}
     res[0]["min_N"] = 86.6  # shows as 87: fails both ways
-    c = next(c for c in pl.assess(res, sc) if c["quantity"] == "min_force_N")
+    c = next(c for c in assess(res, sc) if c["quantity"] == "min_force_N")
     assert c["shown"] == 87.0 and not c["passed"] and not c["passed_strict"]
     # id4: F_m 168.9 N passes "169 to 169" only when rounded
-    assert pl.compare_reference("mean_force_N", 168.9, 169.0, 169.0) == {
+    assert compare_reference("mean_force_N", 168.9, 169.0, 169.0) == {
         "shown": 169.0,
         "passed": True,
         "passed_strict": False,
@@ -135,14 +152,12 @@ def test_assess_contact_loss_is_not_rounded(id1):
     res = _id1_mid_results()
     res[1]["contact_loss_pct"] = 0.004  # would show as 0 at the printed precision: still fails
     c = next(
-        c
-        for c in pl.assess(res, sc)
-        if c["quantity"] == "contact_loss_pct" and c["pantograph"] == 2
+        c for c in assess(res, sc) if c["quantity"] == "contact_loss_pct" and c["pantograph"] == 2
     )
     assert c["shown"] == 0.004
     assert c["passed"] is False and c["passed_strict"] is False
     res[1]["contact_loss_pct"] = 0.0
-    c = next(c for c in pl.assess(res, sc) if c["quantity"] == "contact_loss_pct")
+    c = next(c for c in assess(res, sc) if c["quantity"] == "contact_loss_pct")
     assert c["passed"] is True and c["passed_strict"] is True
 
 
@@ -157,26 +172,26 @@ def test_checks_of_an_older_summary_get_the_strict_comparison():
         "passed": True,
         "clause": "A.4, Table A.6",
     }
-    c = pl.with_strict(old)
+    c = with_strict(old)
     assert c["shown"] == 86.0 and c["passed"] and not c["passed_strict"]
     assert "shown" not in old  # not changed in place
     line = {**old, "value": 50.0, "clause": "10.2, Table 2 (measured: Table B.40)"}
-    assert pl.with_strict(line)["passed_strict"] is True and pl.with_strict(line)["shown"] == 50.0
+    assert with_strict(line)["passed_strict"] is True and with_strict(line)["shown"] == 50.0
     nan = {**old, "value": None, "passed": False}
-    assert pl.with_strict(nan)["passed_strict"] is False
-    assert pl.check_counts([old, line]) == {
+    assert with_strict(nan)["passed_strict"] is False
+    assert check_counts([old, line]) == {
         "checks_total": 2,
         "checks_passed": 2,
         "checks_passed_strict": 1,
     }
-    assert pl.verdict([], strict=True) == "none"
+    assert verdict([], strict=True) == "none"
 
 
 def test_report_text_shows_both_comparisons(id1):
     sc, _ = id1
     res = _id1_mid_results()
     res[0]["min_N"] = 86.32
-    checks = pl.assess(res, sc)
+    checks = assess(res, sc)
     summary = {
         "scenario": "x",
         "speed_kmh": 275.0,
@@ -184,9 +199,9 @@ def test_report_text_shows_both_comparisons(id1):
         "filter": {"note": "f"},
         "pantographs": [],
         "checks": checks,
-        "verdict": pl.verdict(checks),
+        "verdict": verdict(checks),
     }
-    text = pl.report_text(summary)
+    text = report_text(summary)
     row = next(line for line in text.splitlines() if line.startswith("min_force_N"))
     assert "86.32" in row and "86 " in row and "pass     FAIL" in row
     assert "passes only at printed precision" in row
@@ -206,7 +221,7 @@ def test_assess_line_test_uses_table_2_tolerances():
             "max_uplift_support_mm": 88.0 - 9.0,
         }
     ]
-    checks = {c["quantity"]: c for c in pl.assess(res, sc)}
+    checks = {c["quantity"]: c for c in assess(res, sc)}
     assert set(checks) == {
         "mean_force_N",
         "sigma_N",
@@ -244,11 +259,11 @@ def test_probes_and_hht_through_the_pipeline(id1):
             "solver": sc.solver.model_copy(update={"integrator": "hht", "hht_alpha": -0.05}),
         }
     )
-    prep = pl.prepare(sc)
+    prep = prepare(sc)
     assert prep.settings.hht_alpha == -0.05
     assert [p[0] for p in prep.probes] == ["mid", "ahead"]
     prep.plan = replace(prep.plan, duration_s=0.2)
-    s = pl.simulate_scenario(prep).series
+    s = simulate_scenario(prep).series
     assert s.probe_displacement_m.shape == (2, s.time_s.size)
     assert np.isfinite(s.probe_displacement_m).all()
     # the leading pantograph starts at 227.5 m and pushes the wire up there, not at 577.5 m
@@ -267,7 +282,7 @@ def test_probe_off_the_line_is_refused(id1):
         }
     )
     with pytest.raises(ModelError, match="far"):
-        pl.prepare(sc)
+        prepare(sc)
 
 
 def test_ocl_run_prints_both_counts_when_they_differ(id1, monkeypatch, tmp_path):
@@ -281,15 +296,15 @@ def test_ocl_run_prints_both_counts_when_they_differ(id1, monkeypatch, tmp_path)
     sc, _ = id1
     res = _id1_mid_results()
     res[0]["min_N"] = 86.32
-    checks = pl.assess(res, sc)
+    checks = assess(res, sc)
     summary = {
         "scenario": sc.name,
         "checks": checks,
-        "verdict": pl.verdict(checks),
+        "verdict": verdict(checks),
         "run": {"advisories": []},
     }
     fake = SimpleNamespace(summary=summary, folder=tmp_path / sc.name, exit_code=0)
-    monkeypatch.setattr(pl, "run_scenario", lambda *a, **k: fake)
+    monkeypatch.setattr("ocl_sim.batch.commands.run_scenario", lambda *a, **k: fake)
     r = CliRunner().invoke(app, ["run", "-q", str(SCENARIOS / "annexA_id1.yaml")])
     assert r.exit_code == 0, r.output
     assert (

@@ -5,15 +5,8 @@ import json
 import numpy as np
 import pytest
 
-from ocl_sim.results.files import (
-    PANTOGRAPH_KEYS,
-    SUMMARY_KEYS,
-    TimeSeries,
-    read_summary,
-    read_timeseries,
-    write_summary,
-    write_timeseries,
-)
+from ocl_sim.results.summary import PANTOGRAPH_KEYS, SUMMARY_KEYS, read_summary, write_summary
+from ocl_sim.results.timeseries import TimeSeries, read_timeseries, write_timeseries
 
 
 def _series(n_t=50):

@@ -18,9 +18,11 @@ from ocl_sim.model.geometry import (
     TensionLengthLayout,
     expand_span,
 )
-from ocl_sim.solve.dynamic import DynamicSettings, LineSystem, PantographInput, simulate
+from ocl_sim.solve.dynamic import simulate
 from ocl_sim.solve.elasticity import PerturbationSolver
 from ocl_sim.solve.equilibrium import solve_equilibrium
+from ocl_sim.solve.line_system import LineSystem
+from ocl_sim.solve.settings import DynamicSettings, PantographInput
 
 N_SPANS = 5
 LONGER_M = 0.050  # the dropper made 50 mm longer than the design needs
@@ -166,7 +168,7 @@ def test_a_slack_dropper_that_stays_slack_acts_as_absent(lines):
 
 
 def test_summary_lists_the_droppers_slack_at_rest(lines):
-    from ocl_sim.run.pipeline import equilibrium_summary
+    from ocl_sim.run.summary import equilibrium_summary
 
     _, taut, eq, i = lines
     assert equilibrium_summary(taut) == {"droppers": taut.model.droppers.count, "slack_at_rest": []}

@@ -38,7 +38,7 @@ from pydantic import BaseModel
 from typer.testing import CliRunner
 
 from ocl_sim.cli import app
-from ocl_sim.spec import loader
+from ocl_sim.spec import budget, includes, loader, locations
 from ocl_sim.spec.kinds import KINDS, kind_of_file
 
 ROOT = Path(__file__).resolve().parents[3]
@@ -377,7 +377,7 @@ def field_cases(source: Path) -> list[Case]:
     stem = f"{_relative(source).with_suffix('')}"
     cases, seen = [], set()
     for path, value in _paths(data):
-        if not path or path[-1] == loader.INCLUDE_KEY:
+        if not path or path[-1] == includes.INCLUDE_KEY:
             continue  # the includes have cases of their own
         shape = _shape(root, data, path)
         if shape in seen:
@@ -385,7 +385,7 @@ def field_cases(source: Path) -> list[Case]:
         seen.add(shape)
         kind = field_kind(root, data, path)
         assert kind is not None, (source, path)  # every shipped field is in the schema
-        where = loader.format_loc(path)
+        where = locations.format_loc(path)
         group = isinstance(value, (dict, list))
         first = (root, shape) not in _FULL
         _FULL.add((root, shape))
@@ -625,7 +625,7 @@ def include_cases() -> list[Case]:
 
     def big(folder: Path) -> None:
         with open(folder / "big.yaml", "wb") as fh:  # sparse: costs no disk
-            fh.truncate(loader.MAX_FILE_BYTES + 1)
+            fh.truncate(budget.MAX_FILE_BYTES + 1)
 
     def binary(folder: Path) -> None:
         (folder / "noise.yaml").write_bytes(bytes(range(256)))
@@ -688,14 +688,14 @@ def include_cases() -> list[Case]:
         "../outside/cat.yaml",
         0,
         outside,
-        env={loader.INCLUDE_PATH_ENV: "{case}/../outside"},
+        env={includes.INCLUDE_PATH_ENV: "{case}/../outside"},
     )
     add(
         "widened_elsewhere",
         "../outside/cat.yaml",
         2,
         outside,
-        env={loader.INCLUDE_PATH_ENV: "/nonexistent" + os.pathsep + "{case}/components"},
+        env={includes.INCLUDE_PATH_ENV: "/nonexistent" + os.pathsep + "{case}/components"},
     )
     return cases
 

@@ -9,7 +9,7 @@ import pytest
 
 from ocl_sim.assess.inputs import load_scenario, validate_file
 from ocl_sim.errors import ScenarioError
-from ocl_sim.spec import loader
+from ocl_sim.spec import budget, includes, reading, safe_yaml
 from ocl_sim.spec.loader import load_document
 
 LINE = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<col>\d+): (?P<path>\S+): (?P<msg>.+)$")
@@ -40,10 +40,10 @@ def test_limits_are_far_above_what_the_shipped_library_needs():
         worst["files"] = max(worst["files"], len(doc.files))
         worst["bytes"] = max(worst["bytes"], sum(p.stat().st_size for p in doc.files))
         worst["values"] = max(worst["values"], len(doc.marks))
-    assert worst["files"] - 1 <= loader.MAX_INCLUDES / 50
-    assert worst["bytes"] <= loader.MAX_TOTAL_BYTES / 100
-    assert max(p.stat().st_size for p in SHIPPED.rglob("*.yaml")) <= loader.MAX_FILE_BYTES / 100
-    assert worst["values"] <= loader.MAX_NODES / 50
+    assert worst["files"] - 1 <= budget.MAX_INCLUDES / 50
+    assert worst["bytes"] <= budget.MAX_TOTAL_BYTES / 100
+    assert max(p.stat().st_size for p in SHIPPED.rglob("*.yaml")) <= budget.MAX_FILE_BYTES / 100
+    assert worst["values"] <= budget.MAX_NODES / 50
 
 
 def test_billion_laughs_is_stopped_at_once(tmp_path):
@@ -61,7 +61,7 @@ def test_recursive_alias(tmp_path):
 
 
 def test_too_many_aliases(tmp_path):
-    text = "m: &m 1\nmany: [" + ", ".join(["*m"] * (loader.MAX_ALIASES + 1)) + "]\n"
+    text = "m: &m 1\nmany: [" + ", ".join(["*m"] * (budget.MAX_ALIASES + 1)) + "]\n"
     m = _error(_write(tmp_path / "a.yaml", text))
     assert "aliases" in m["msg"] and m["path"].startswith("many[")
 
@@ -92,7 +92,7 @@ def test_exponential_include_fan_out(tmp_path):
 
 
 def test_total_bytes_are_bounded(tmp_path, monkeypatch):
-    monkeypatch.setattr(loader, "MAX_TOTAL_BYTES", 3000)
+    monkeypatch.setattr(reading, "MAX_TOTAL_BYTES", 3000)
     _write(tmp_path / "leaf.yaml", "x: " + "y" * 1000 + "\n")
     _write(tmp_path / "top.yaml", "".join(f"k{i}: {{include: leaf.yaml}}\n" for i in range(5)))
     m = _error(tmp_path / "top.yaml")
@@ -102,7 +102,7 @@ def test_total_bytes_are_bounded(tmp_path, monkeypatch):
 def test_a_file_over_the_size_limit_is_not_read(tmp_path):
     big = tmp_path / "big.yaml"
     with big.open("wb") as fh:
-        fh.truncate(loader.MAX_FILE_BYTES + 1)
+        fh.truncate(budget.MAX_FILE_BYTES + 1)
     m = _error(big)
     assert "larger than 4,194,304 bytes" in m["msg"]
 
@@ -122,7 +122,7 @@ def test_a_fifo_is_refused_without_blocking(tmp_path):
 def test_devices_are_refused(tmp_path, device, monkeypatch):
     if not Path(device).exists():
         pytest.skip(f"no {device}")
-    monkeypatch.setenv(loader.INCLUDE_PATH_ENV, "/dev")  # past the confinement: the type check
+    monkeypatch.setenv(includes.INCLUDE_PATH_ENV, "/dev")  # past the confinement: the type check
     m = _error(_write(tmp_path / "s.yaml", f"x: {{include: {device}}}\n"))
     assert "is a device, expected a regular YAML file" in m["msg"]
     m = _error(Path(device))
@@ -157,7 +157,7 @@ def test_includes_are_confined(tmp_path, target):
     case = tmp_path / "case"
     case.mkdir()
     m = _error(_write(case / "s.yaml", f"x: {{include: {target}}}\n"))
-    assert "is outside the scenario's folder" in m["msg"] and loader.INCLUDE_PATH_ENV in m["msg"]
+    assert "is outside the scenario's folder" in m["msg"] and includes.INCLUDE_PATH_ENV in m["msg"]
 
 
 def test_a_symlink_out_of_the_tree_is_confined_too(tmp_path):
@@ -177,10 +177,10 @@ def test_the_include_path_setting_widens_the_tree(tmp_path, monkeypatch):
     with pytest.raises(ScenarioError):
         load_document(case)
     monkeypatch.setenv(
-        loader.INCLUDE_PATH_ENV, os.pathsep.join(["/nonexistent", str(tmp_path / "lib")])
+        includes.INCLUDE_PATH_ENV, os.pathsep.join(["/nonexistent", str(tmp_path / "lib")])
     )
     assert load_document(case).data == {"x": {"z": 1}}
-    monkeypatch.delenv(loader.INCLUDE_PATH_ENV)
+    monkeypatch.delenv(includes.INCLUDE_PATH_ENV)
     assert load_document(case, include_path=[tmp_path / "lib"]).data == {"x": {"z": 1}}
 
 
@@ -240,7 +240,7 @@ def test_messages_stay_on_one_line(tmp_path):
 def test_the_pure_python_parser_gives_the_same_result(tmp_path, monkeypatch):
     """Where PyYAML lacks libyaml the loader falls back to PyYAML's own parser."""
     fast = {p.name: load_document(p).data for p in sorted(SHIPPED.glob("*.yaml"))}
-    monkeypatch.setattr(loader, "_FastParser", None)
+    monkeypatch.setattr(safe_yaml, "_FastParser", None)
     assert {p.name: load_document(p).data for p in sorted(SHIPPED.glob("*.yaml"))} == fast
     m = _error(_write(tmp_path / "y.yaml", "name: x\noperation:\n  speed_kmh: [275\n"))
     assert "YAML syntax error" in m["msg"] and m["path"].startswith("operation.speed_kmh")
@@ -248,6 +248,9 @@ def test_the_pure_python_parser_gives_the_same_result(tmp_path, monkeypatch):
     assert "recursive alias" in m["msg"]
     m = _error(_write(tmp_path / "d.yaml", "x: " + "[" * 5000 + "]" * 5000 + "\n"))
     assert "nesting" in m["msg"]
+    (tmp_path / "n.yaml").write_bytes(b"a: 1\nb: \x00\xff\n")  # PyYAML's reader rejects the NUL
+    m = _error(tmp_path / "n.yaml")
+    assert "byte 0xff is not UTF-8" in m["msg"] and (m["line"], m["col"]) == ("2", "5")
 
 
 def test_a_long_include_chain_is_stopped(tmp_path):

@@ -20,7 +20,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from ocl_sim.standards import tables as t
+from ocl_sim.standards import (
+    analysis,
+    dynamic_tables,
+    en50367,
+    line_tests,
+    reference_model,
+    source,
+    static_tables,
+)
 
 ANNEX_A_TABLES = ("A.2", "A.3", "A.4")
 STATIC_TABLES = (*ANNEX_A_TABLES, "B.46")
@@ -44,8 +52,8 @@ COMBINATION_IDS = (1, 2, 3, 4, 5)
 X_TOL_M = 0.0051
 
 
-def _spans(table: str) -> tuple[t.StaticSpan, ...]:
-    return t.static_reference(table).spans
+def _spans(table: str) -> tuple[static_tables.StaticSpan, ...]:
+    return static_tables.static_reference(table).spans
 
 
 def _all_spans():
@@ -63,43 +71,43 @@ def _band_sum_tolerance(a: float, b: float, step: float) -> float:
 # ----------------------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("name", [t.EN50318_FILE, t.EN50367_FILE])
+@pytest.mark.parametrize("name", [source.EN50318_FILE, source.EN50367_FILE])
 def test_yaml_shipped_next_to_module(name):
     assert resources.files("ocl_sim.standards").joinpath(name).is_file()
 
 
 def test_yaml_load_is_cached():
-    t._load.cache_clear()
-    t.static_reference("A.2")
-    t.line_test("B.40")
-    info = t._load.cache_info()
+    source.load.cache_clear()
+    static_tables.static_reference("A.2")
+    line_tests.line_test("B.40")
+    info = source.load.cache_info()
     assert info.misses == 1
     assert info.hits >= 1
 
 
 def test_results_are_frozen():
-    tol = t.static_tolerances()
+    tol = static_tables.static_tolerances()
     with pytest.raises(dataclasses.FrozenInstanceError):
         tol.dropper_length_mm = 0.0  # type: ignore[misc]
     with pytest.raises(TypeError):
-        t.line_test("B.40").quantities["sigma_N"] = None  # type: ignore[index]
+        line_tests.line_test("B.40").quantities["sigma_N"] = None  # type: ignore[index]
 
 
 def test_reference_ranges_returns_fresh_copy():
-    r = t.reference_ranges(1)
+    r = dynamic_tables.reference_ranges(1)
     r[1]["sigma_N"] = (0.0, 0.0)
-    assert t.reference_ranges(1)[1]["sigma_N"] == (31.9, 34.8)
+    assert dynamic_tables.reference_ranges(1)[1]["sigma_N"] == (31.9, 34.8)
 
 
 @pytest.mark.parametrize(
     ("func", "arg"),
     [
-        (t.static_reference, "A.5"),
-        (t.static_reference, "a.2"),
-        (t.line_test, "B.41"),
-        (t.reference_combination, 6),
-        (t.reference_ranges, 0),
-        (t.reference_ranges_header, 6),
+        (static_tables.static_reference, "A.5"),
+        (static_tables.static_reference, "a.2"),
+        (line_tests.line_test, "B.41"),
+        (reference_model.reference_combination, 6),
+        (dynamic_tables.reference_ranges, 0),
+        (dynamic_tables.reference_ranges_header, 6),
     ],
 )
 def test_unknown_names_raise_keyerror_with_message(func, arg):
@@ -109,14 +117,14 @@ def test_unknown_names_raise_keyerror_with_message(func, arg):
 
 def test_line_test_value_unknown_pantograph_raises():
     with pytest.raises(KeyError):
-        t.line_test("B.40").value("sigma_N", pantograph=2)
+        line_tests.line_test("B.40").value("sigma_N", pantograph=2)
     with pytest.raises(KeyError, match="quantity"):
-        t.line_test("B.47").value("max_uplift_mm")
+        line_tests.line_test("B.47").value("max_uplift_mm")
 
 
 def test_table_listings():
-    assert set(t.static_reference_tables()) == set(STATIC_TABLES)
-    assert set(t.line_test_tables()) == {"B.40", "B.47"}
+    assert set(static_tables.static_reference_tables()) == set(STATIC_TABLES)
+    assert set(line_tests.line_test_tables()) == {"B.40", "B.47"}
 
 
 # ----------------------------------------------------------------------------------------------
@@ -125,7 +133,7 @@ def test_table_listings():
 
 
 def test_table1_values():
-    tol = t.static_tolerances()
+    tol = static_tables.static_tolerances()
     assert (tol.clause, tol.table) == ("7.3", "1")
     assert tol.contact_wire_position_mm == 5.0  # "±5 mm"
     assert tol.elasticity_absolute_mm_N == 0.1  # "±0,1 mm/N"
@@ -138,17 +146,18 @@ def test_table1_values():
     [(0.0, 0.1), (0.4, 0.1), (0.999, 0.1), (1.0, 0.1), (1.5, 0.15), (2.0, 0.2), (-2.0, 0.2)],
 )
 def test_elasticity_tolerance_whichever_is_greater(reference, expected):
-    assert t.elasticity_tolerance_mm_N(reference) == pytest.approx(expected, abs=1e-12)
+    assert static_tables.elasticity_tolerance_mm_N(reference) == pytest.approx(expected, abs=1e-12)
 
 
 def test_absolute_elasticity_tolerance_governs_for_all_reference_points():
     """Every tabulated elasticity is below 1 mm/N, so ±0,1 mm/N applies (YAML note)."""
-    tol = t.static_tolerances()
+    tol = static_tables.static_tolerances()
     for table in STATIC_TABLES:
         for span in _spans(table):
             for p in span.points:
                 assert (
-                    t.elasticity_tolerance_mm_N(p.elasticity_mm_N) == tol.elasticity_absolute_mm_N
+                    static_tables.elasticity_tolerance_mm_N(p.elasticity_mm_N)
+                    == tol.elasticity_absolute_mm_N
                 )
 
 
@@ -158,7 +167,7 @@ def test_absolute_elasticity_tolerance_governs_for_all_reference_points():
 
 
 def test_table2_values():
-    acc = t.dynamic_accuracy()
+    acc = dynamic_tables.dynamic_accuracy()
     assert (acc.clause, acc.table) == ("10.2", "2")
     assert acc.sigma_relative == 0.20  # "±20 %"
     assert acc.max_uplift_at_support_mm == (-10.0, 20.0)  # "-10 mm; +20 mm"
@@ -167,7 +176,7 @@ def test_table2_values():
 
 
 def test_frequency_bands_partition_range_of_interest():
-    s = t.analysis_settings()
+    s = analysis.analysis_settings()
     assert s.frequency_range_Hz == (0.0, 20.0)
     bands = s.frequency_bands_Hz
     assert bands == ((0.0, 5.0), (5.0, 20.0))
@@ -178,14 +187,14 @@ def test_frequency_bands_partition_range_of_interest():
 
 
 def test_analysis_section_filter_and_typical_damping():
-    s = t.analysis_settings()
+    s = analysis.analysis_settings()
     assert s.reference_analysis_section_spans == 10  # 11.3, A.2.1
     assert s.filter_min_order == 6  # A.4
     assert s.typical_ocl_damping_ratio == (0.0005, 0.002)  # 7.2 NOTE: 0,05 % to 0,2 %
 
 
 def test_rayleigh_damping_reaches_target_ratio():
-    rd = t.rayleigh_damping()
+    rd = reference_model.rayleigh_damping()
     assert rd.clause == "A.2.1"
     lo, hi = rd.target_damping_ratio
     assert (lo, hi) == (0.001, 0.0015)  # "0,1 % to 0,15 %"
@@ -209,7 +218,7 @@ def test_rayleigh_damping_reaches_target_ratio():
 
 @pytest.mark.parametrize(("table", "span"), _all_spans())
 def test_span_ends_at_supports_and_span_length(table, span):
-    ref = t.static_reference(table)
+    ref = static_tables.static_reference(table)
     assert ref.span_length_m == SPAN_LENGTH_M[table]
     pts = ref.spans[span].points
     assert pts[0].is_support and pts[-1].is_support
@@ -244,7 +253,7 @@ def test_supports_have_no_dropper_droppers_have_length(table, span):
 
 @pytest.mark.parametrize("table", ANNEX_A_TABLES)
 def test_annex_a_profiles_symmetric(table):
-    pts = t.static_reference(table).points
+    pts = static_tables.static_reference(table).points
     for attr in ("presag_mm", "elasticity_mm_N", "dropper_length_m", "dropper_stiffness_kN_m"):
         values = [getattr(p, attr) for p in pts]
         assert values == values[::-1], f"Table {table}: {attr} not symmetric"
@@ -252,30 +261,30 @@ def test_annex_a_profiles_symmetric(table):
 
 @pytest.mark.parametrize("table", ANNEX_A_TABLES)
 def test_annex_a_force_200N(table):
-    ref = t.static_reference(table)
+    ref = static_tables.static_reference(table)
     assert ref.force_N == 200.0  # "applying a constant vertical force of 200 N"
     assert ref.uplift_mm is None
 
 
 def test_a2_dropper_spacing_uniform():
-    x = [p.x_m for p in t.static_reference("A.2").droppers]
+    x = [p.x_m for p in static_tables.static_reference("A.2").droppers]
     np.testing.assert_allclose(np.diff(x), (x[-1] - x[0]) / (len(x) - 1), atol=1e-9)
 
 
 def test_a3_dropper_spacing_uniform():
-    x = [p.x_m for p in t.static_reference("A.3").droppers]
+    x = [p.x_m for p in static_tables.static_reference("A.3").droppers]
     np.testing.assert_allclose(np.diff(x), (x[-1] - x[0]) / (len(x) - 1), atol=0.0011)
 
 
 def test_a4_positions_on_1_75_m_grid():
     # Observation: A.4 spacings are 3,50 m and 5,25 m (2 and 3 times 1,75 m).
-    for p in t.static_reference("A.4").points:
+    for p in static_tables.static_reference("A.4").points:
         assert p.x_m / 1.75 == pytest.approx(round(p.x_m / 1.75), abs=1e-9)
 
 
 def test_b46_dropper_spacing_and_span_length():
     """B.2.4: spans 62,98 m long; B.46 positions: 5,00 m end offsets, equal inner spacing."""
-    ref = t.static_reference("B.46")
+    ref = static_tables.static_reference("B.46")
     assert len(ref.spans) == 2
     x = np.array([p.x_m for p in ref.spans[0].points])
     intervals = np.diff(x)
@@ -287,7 +296,7 @@ def test_b46_dropper_spacing_and_span_length():
 
 
 def test_b46_spans_supports_and_uplift():
-    ref = t.static_reference("B.46")
+    ref = static_tables.static_reference("B.46")
     s14, s15 = ref.spans
     assert (s14.name, s14.left_support, s14.right_support) == ("S14", "M15", "M16")
     assert (s15.name, s15.left_support, s15.right_support) == ("S15", "M16", "M17")
@@ -300,15 +309,15 @@ def test_b46_spans_supports_and_uplift():
 
 
 def test_presag_values_against_table_a1_and_notes():
-    a2 = t.static_reference("A.2").points
+    a2 = static_tables.static_reference("A.2").points
     # Table A.1 maximum pre-sag at midspan 55 mm, at dropper 5 (x = 27,5 m = L/2).
     mid = max(a2, key=lambda p: p.presag_mm)
     assert (mid.presag_mm, mid.x_m) == (55.0, 55.0 / 2)
     # A.2 NOTE: support and first dropper adjusted to pre-sag 0.
     assert [p.presag_mm for p in a2[:2]] == [0.0, 0.0]
     # Table A.1: AC stitched pre-sag 0 everywhere.
-    assert all(p.presag_mm == 0.0 for p in t.static_reference("A.3").points)
-    a4 = t.static_reference("A.4").points
+    assert all(p.presag_mm == 0.0 for p in static_tables.static_reference("A.3").points)
+    a4 = static_tables.static_reference("A.4").points
     # A.4 "sag": above the support near the supports (negative), at most the 32 mm of Table A.1.
     assert [p.presag_mm for p in a4[1:3]] == [-8.0, -6.0]
     assert max(p.presag_mm for p in a4) <= 32.0
@@ -316,7 +325,7 @@ def test_presag_values_against_table_a1_and_notes():
 
 def test_presag_rises_monotonically_to_midspan():
     for table in ("A.2", "A.4"):
-        droppers = t.static_reference(table).droppers
+        droppers = static_tables.static_reference(table).droppers
         half = droppers[: (len(droppers) + 1) // 2]
         values = [p.presag_mm for p in half]
         assert all(b >= a for a, b in zip(values, values[1:], strict=False)), table
@@ -335,13 +344,13 @@ def test_midspan_dropper_most_elastic_and_shortest(table, span):
 
 @pytest.mark.parametrize("table", ("A.2", "A.4"))
 def test_elasticity_increases_from_first_dropper_to_midspan(table):
-    droppers = t.static_reference(table).droppers
+    droppers = static_tables.static_reference(table).droppers
     half = [p.elasticity_mm_N for p in droppers[: (len(droppers) + 1) // 2]]
     assert all(b > a for a, b in zip(half, half[1:], strict=False))
 
 
 def test_a4_contact_wire_alternates():
-    ref = t.static_reference("A.4")
+    ref = static_tables.static_reference("A.4")
     assert ref.n_contact_wires == 2
     pts = ref.points
     assert pts[0].contact_wire is None and pts[-1].contact_wire is None
@@ -353,7 +362,7 @@ def test_a4_contact_wire_alternates():
 
 def test_a2_dropper_stiffness_times_length_constant():
     """k = EA / L: k * L is the same for all A.2 droppers within the printed rounding."""
-    droppers = t.static_reference("A.2").droppers
+    droppers = static_tables.static_reference("A.2").droppers
     kl = [(p.dropper_stiffness_kN_m * p.dropper_length_m, p) for p in droppers]
     for v1, p1 in kl:
         for v2, p2 in kl:
@@ -361,7 +370,9 @@ def test_a2_dropper_stiffness_times_length_constant():
                 0.5 * p.dropper_length_m + 0.0005 * p.dropper_stiffness_kN_m for p in (p1, p2)
             )
             assert abs(v1 - v2) <= slack, (p1.label, p2.label)
-    assert all(p.dropper_stiffness_kN_m is None for p in t.static_reference("A.3").points)
+    assert all(
+        p.dropper_stiffness_kN_m is None for p in static_tables.static_reference("A.3").points
+    )
 
 
 def _messenger_heights(points, presag_default=None):
@@ -400,7 +411,7 @@ def test_messenger_profile_convex(table, span, first, last):
 
 
 def test_table3_rows():
-    rows = t.reference_combinations()
+    rows = reference_model.reference_combinations()
     assert [r.id for r in rows] == list(COMBINATION_IDS)
     expected = {  # id: (ocl, pantograph, speed, force, results table, static table)
         1: ("AC simple", "AC", 275, 143, "A.6", "A.2"),
@@ -419,12 +430,12 @@ def test_table3_rows():
             r.static_table,
         ) == expected[r.id]
         assert (r.n_pantographs, r.pantograph_distance_m) == (2, 200.0)
-        assert t.reference_combination(r.id) == r
+        assert reference_model.reference_combination(r.id) == r
 
 
 def test_table3_consistent_across_rows():
     """Same OCL -> same tables; same AC speed -> same force; pantograph type matches OCL."""
-    rows = t.reference_combinations()
+    rows = reference_model.reference_combinations()
     for a in rows:
         for b in rows:
             if a.ocl_type == b.ocl_type:
@@ -432,24 +443,26 @@ def test_table3_consistent_across_rows():
             if a.pantograph == b.pantograph == "AC" and a.speed_kmh == b.speed_kmh:
                 assert a.mean_force_N == b.mean_force_N
         assert a.ocl_type.split()[0] == a.pantograph
-        assert t.static_reference(a.static_table).n_contact_wires == (2 if a.id == 5 else 1)
+        assert static_tables.static_reference(a.static_table).n_contact_wires == (
+            2 if a.id == 5 else 1
+        )
 
 
 @pytest.mark.parametrize("cid", COMBINATION_IDS)
 def test_table3_matches_heads_of_ranges_tables(cid):
-    row = t.reference_combination(cid)
-    head = t.reference_ranges_header(cid)
+    row = reference_model.reference_combination(cid)
+    head = dynamic_tables.reference_ranges_header(cid)
     assert head.table == row.results_table
     assert head.clause == "A.4"
     assert head.speed_kmh == row.speed_kmh
     assert head.pantograph_distance_m == row.pantograph_distance_m
     assert head.pantographs == tuple(range(1, row.n_pantographs + 1))
-    assert set(t.reference_ranges(cid)) == set(head.pantographs)
+    assert set(dynamic_tables.reference_ranges(cid)) == set(head.pantographs)
 
 
 @pytest.mark.parametrize("cid", COMBINATION_IDS)
 def test_ranges_complete_and_ordered(cid):
-    for pant, ranges in t.reference_ranges(cid).items():
+    for pant, ranges in dynamic_tables.reference_ranges(cid).items():
         assert set(ranges) == RANGE_QUANTITIES, pant
         for q, (lo, hi) in ranges.items():
             assert lo <= hi, (cid, pant, q)
@@ -459,29 +472,29 @@ def test_ranges_complete_and_ordered(cid):
 
 @pytest.mark.parametrize("cid", COMBINATION_IDS)
 def test_ranges_contain_table3_mean_force(cid):
-    fm = t.reference_combination(cid).mean_force_N
-    for ranges in t.reference_ranges(cid).values():
+    fm = reference_model.reference_combination(cid).mean_force_N
+    for ranges in dynamic_tables.reference_ranges(cid).values():
         lo, hi = ranges["mean_force_N"]
         assert lo <= fm <= hi
 
 
 def test_a6_mean_force_width_is_twice_table2_accuracy():
     # Observation: A.6 F_m ranges are 5 N wide (141,5 to 146,5; 166,5 to 171,5) = 2 x 2,5 N.
-    acc = t.dynamic_accuracy().mean_force_N
+    acc = dynamic_tables.dynamic_accuracy().mean_force_N
     for cid in (1, 2):
-        for lo, hi in (r["mean_force_N"] for r in t.reference_ranges(cid).values()):
+        for lo, hi in (r["mean_force_N"] for r in dynamic_tables.reference_ranges(cid).values()):
             assert hi - lo == pytest.approx(2 * acc)
 
 
 def test_a7_id4_single_value():
-    for r in t.reference_ranges(4).values():
+    for r in dynamic_tables.reference_ranges(4).values():
         assert r["mean_force_N"] == (169.0, 169.0)
 
 
 @pytest.mark.parametrize("cid", COMBINATION_IDS)
 def test_ranges_force_order(cid):
     """min force < F_m < max force; min > 0 matches 0 % contact loss."""
-    for pant, r in t.reference_ranges(cid).items():
+    for pant, r in dynamic_tables.reference_ranges(cid).items():
         assert 0 < r["min_force_N"][0], (cid, pant)
         assert r["min_force_N"][1] < r["mean_force_N"][0], (cid, pant)
         assert r["mean_force_N"][1] < r["max_force_N"][0], (cid, pant)
@@ -493,7 +506,7 @@ def test_ranges_force_order(cid):
 @pytest.mark.parametrize("cid", COMBINATION_IDS)
 def test_ranges_band_sigmas_compatible_with_total(cid):
     """Parseval: sigma^2 ~ sigma_0-5^2 + sigma_5-20^2, so the intervals must overlap."""
-    for pant, r in t.reference_ranges(cid).items():
+    for pant, r in dynamic_tables.reference_ranges(cid).items():
         lo = math.hypot(r["sigma_0_5Hz_N"][0], r["sigma_5_20Hz_N"][0])
         hi = math.hypot(r["sigma_0_5Hz_N"][1], r["sigma_5_20Hz_N"][1])
         s_lo, s_hi = r["sigma_N"]
@@ -502,7 +515,7 @@ def test_ranges_band_sigmas_compatible_with_total(cid):
 
 @pytest.mark.parametrize("cid", COMBINATION_IDS)
 def test_ranges_domains_from_footnotes(cid):
-    d = t.reference_ranges_header(cid).quantity_domains
+    d = dynamic_tables.reference_ranges_header(cid).quantity_domains
     assert dict(d) == {
         "sigma_N": "time",
         "sigma_0_5Hz_N": "fft",
@@ -518,7 +531,7 @@ def test_ranges_domains_from_footnotes(cid):
 
 
 def test_b40_header_and_values():
-    lt = t.line_test("B.40")
+    lt = line_tests.line_test("B.40")
     assert (lt.table, lt.clause) == ("B.40", "B.1.3")
     assert (lt.speed_kmh, lt.n_pantographs, lt.pantograph_distance_m) == (300.0, 1, None)
     assert all(len(q.values) == 1 for q in lt.quantities.values())
@@ -527,7 +540,7 @@ def test_b40_header_and_values():
 
 
 def test_b47_header():
-    lt = t.line_test("B.47")
+    lt = line_tests.line_test("B.47")
     assert (lt.table, lt.clause) == ("B.47", "B.2.5")
     assert (lt.speed_kmh, lt.n_pantographs, lt.pantograph_distance_m) == (302.0, 2, 192.0)
     assert all(len(q.values) == 2 for q in lt.quantities.values())
@@ -535,8 +548,8 @@ def test_b47_header():
 
 @pytest.mark.parametrize("table", ("B.40", "B.47"))
 def test_line_test_filter_matches_analysis_settings(table):
-    lt = t.line_test(table)
-    s = t.analysis_settings()
+    lt = line_tests.line_test(table)
+    s = analysis.analysis_settings()
     assert lt.filter_order >= s.filter_min_order
     assert lt.filter_order == 6
     assert lt.filter_cutoff_Hz == s.frequency_range_Hz[1]
@@ -545,7 +558,7 @@ def test_line_test_filter_matches_analysis_settings(table):
 @pytest.mark.parametrize(("table", "pant"), [("B.40", 1), ("B.47", 1), ("B.47", 2)])
 def test_line_test_band_sigmas_parseval(table, pant):
     """FFT sigma 0-20 Hz = sqrt(sigma_0-5^2 + sigma_5-20^2) within rounding to 0,1 N."""
-    lt = t.line_test(table)
+    lt = line_tests.line_test(table)
     a = lt.value("sigma_0_5Hz_N", pant)
     b = lt.value("sigma_5_20Hz_N", pant)
     c = lt.value("sigma_0_20Hz_N", pant)
@@ -555,13 +568,13 @@ def test_line_test_band_sigmas_parseval(table, pant):
 @pytest.mark.parametrize(("table", "pant"), [("B.40", 1), ("B.47", 1), ("B.47", 2)])
 def test_line_test_time_and_fft_sigma_agree(table, pant):
     """Time-domain sigma and FFT sigma 0-20 Hz describe the same signal (printed within 4 %)."""
-    lt = t.line_test(table)
+    lt = line_tests.line_test(table)
     assert lt.value("sigma_N", pant) == pytest.approx(lt.value("sigma_0_20Hz_N", pant), rel=0.04)
 
 
 @pytest.mark.parametrize(("table", "pant"), [("B.40", 1), ("B.47", 1), ("B.47", 2)])
 def test_line_test_force_order_and_contact_loss(table, pant):
-    lt = t.line_test(table)
+    lt = line_tests.line_test(table)
     fmin, fm, fmax = (lt.value(q, pant) for q in ("min_force_N", "mean_force_N", "max_force_N"))
     assert 0 < fmin < fm < fmax
     assert lt.value("contact_loss_pct", pant) == 0.0
@@ -570,14 +583,14 @@ def test_line_test_force_order_and_contact_loss(table, pant):
 
 
 def test_b47_trailing_pantograph_rougher():
-    lt = t.line_test("B.47")
+    lt = line_tests.line_test("B.47")
     for q in ("mean_force_N", "sigma_N", "sigma_0_20Hz_N", "uplift_M13_mm", "uplift_M14_mm"):
         assert lt.value(q, 2) > lt.value(q, 1), q
 
 
 @pytest.mark.parametrize("table", ("B.40", "B.47"))
 def test_line_test_footnote_flags(table):
-    qs = t.line_test(table).quantities
+    qs = line_tests.line_test(table).quantities
     time_domain = {"sigma_N", "max_force_N", "min_force_N"}
     fft = {"sigma_0_5Hz_N", "sigma_5_20Hz_N", "sigma_0_20Hz_N"}
     not_used = {"max_force_N", "min_force_N", "contact_loss_pct"}
@@ -596,43 +609,43 @@ def test_line_test_footnote_flags(table):
 
 
 def test_en50367_flagged_informative():
-    c = t.en50367_criteria()
+    c = en50367.en50367_criteria()
     assert c.informative is True
     assert c.mean_force_system == "AC"
 
 
 def test_en50367_mean_force_law_reproduces_source_table():
     """Eq. (3.1) of source 003 reproduces its own Table 5.2 (printed to 4 decimals)."""
-    pts = t.en50367_check_values()
+    pts = en50367.en50367_check_values()
     assert len(pts) == 5
     assert any(v < 200 for v, _ in pts) and any(v > 200 for v, _ in pts)
     for v, f in pts:
-        assert abs(t.max_mean_force_N(v) - f) <= 5e-5 + 1e-9, v
+        assert abs(en50367.max_mean_force_N(v) - f) <= 5e-5 + 1e-9, v
 
 
 def test_en50367_mean_force_branches_continuous_at_200():
-    lo_branch, hi_branch = t.en50367_criteria().mean_force_branches
+    lo_branch, hi_branch = en50367.en50367_criteria().mean_force_branches
     assert lo_branch.v_max_kmh == hi_branch.v_min_kmh == 200.0
     assert lo_branch.force_N(200.0) == pytest.approx(hi_branch.force_N(200.0), abs=1e-9)
     with pytest.raises(ValueError):
-        t.max_mean_force_N(-1.0)
+        en50367.max_mean_force_N(-1.0)
 
 
 def test_table3_ac_forces_follow_en50367_law():
     """IEC 63453 Table 3 AC mean forces = eq. (3.1) of source 003 rounded to 1 N (observation)."""
-    for r in t.reference_combinations():
+    for r in reference_model.reference_combinations():
         if r.pantograph == "AC":
-            assert r.mean_force_N == round(t.max_mean_force_N(r.speed_kmh)), r.id
+            assert r.mean_force_N == round(en50367.max_mean_force_N(r.speed_kmh)), r.id
 
 
 def test_en50367_other_limits():
-    c = t.en50367_criteria()
+    c = en50367.en50367_criteria()
     assert c.sigma_max_factor == 0.3
     assert c.max_force_N == 350.0
-    assert t.contact_loss_limit_pct(100.0) == 0.1
-    assert t.contact_loss_limit_pct(250.0) == 0.1  # "up to 250 km/h"
-    assert t.contact_loss_limit_pct(250.1) == 0.2  # "above 250 km/h"
-    assert t.contact_loss_limit_pct(320.0) == 0.2
+    assert en50367.contact_loss_limit_pct(100.0) == 0.1
+    assert en50367.contact_loss_limit_pct(250.0) == 0.1  # "up to 250 km/h"
+    assert en50367.contact_loss_limit_pct(250.1) == 0.2  # "above 250 km/h"
+    assert en50367.contact_loss_limit_pct(320.0) == 0.2
 
 
 # ----------------------------------------------------------------------------------------------
@@ -685,14 +698,14 @@ def _opt_num(cell: str) -> float | None:
 def test_source_tables_1_and_2():
     lines = _seed(_EN50318_TEXT)
     t1 = {r.split("\t")[0]: r.split("\t")[1] for r in _block(lines, "1") if "\t" in r}
-    tol = t.static_tolerances()
+    tol = static_tables.static_tolerances()
     assert t1["Contact wire position"] == f"±{tol.contact_wire_position_mm:g} mm"
     assert t1["Dropper length"] == f"±{tol.dropper_length_mm:g} mm"
     m = re.fullmatch(r"±(\S+) mm/N or ± (\S+) % whichever is greater", t1["Elasticity"])
     assert m and _num(m[1]) == tol.elasticity_absolute_mm_N
     assert _num(m[2]) / 100 == pytest.approx(tol.elasticity_relative)
     t2 = {r.split("\t")[0]: r.split("\t")[1] for r in _block(lines, "2") if "\t" in r}
-    acc = t.dynamic_accuracy()
+    acc = dynamic_tables.dynamic_accuracy()
     sigma = re.search(r"([\d,]+)\\%", t2["Standard deviation of the contact force σ"])
     assert _num(sigma[1]) / 100 == pytest.approx(acc.sigma_relative)
     up = re.fullmatch(r"(-[\d,]+) mm; \+([\d,]+) mm", t2["Maximum uplift at the support"])
@@ -705,7 +718,7 @@ def test_source_tables_1_and_2():
 
 def test_source_text_settings():
     text = "\n".join(_seed(_EN50318_TEXT))
-    s, rd = t.analysis_settings(), t.rayleigh_damping()
+    s, rd = analysis.analysis_settings(), reference_model.rayleigh_damping()
     assert (
         "the frequency range of interest shall be 0 Hz to 20 Hz and the bands shall be "
         "0 Hz to 5 Hz and 5 Hz to 20 Hz" in text
@@ -730,9 +743,9 @@ def test_source_text_settings():
 
 def test_source_table3():
     rows = [r.split("\t") for r in _block(_seed(_EN50318_TEXT), "3") if re.match(r"^\d\t", r)]
-    assert len(rows) == len(t.reference_combinations())
+    assert len(rows) == len(reference_model.reference_combinations())
     for cells in rows:
-        r = t.reference_combination(int(cells[0]))
+        r = reference_model.reference_combination(int(cells[0]))
         assert cells[1:3] == [r.ocl_type, r.pantograph]
         assert [_num(c) for c in cells[3:7]] == [
             r.speed_kmh,
@@ -748,18 +761,18 @@ def test_source_table_a1_span_lengths():
     (cells,) = _rows(block, "span length")
     assert cells[0] == "[m]"
     lengths = [_num(c) for c in cells[1:4]]
-    assert lengths == [t.static_reference(x).span_length_m for x in ANNEX_A_TABLES]
+    assert lengths == [static_tables.static_reference(x).span_length_m for x in ANNEX_A_TABLES]
     (cells,) = _rows(block, "details for droppers")
     assert [c.strip() for c in cells[1:4]] == [f"Table {x}" for x in ANNEX_A_TABLES]
     (cells,) = _rows(block, "number of contact wires")
     assert [_num(c) for c in cells[1:4]] == [
-        t.static_reference(x).n_contact_wires for x in ANNEX_A_TABLES
+        static_tables.static_reference(x).n_contact_wires for x in ANNEX_A_TABLES
     ]
 
 
 def test_source_b2_single_contact_wire():
     text = "\n".join(_seed(_EN50318_TEXT))
-    assert t.static_reference("B.46").n_contact_wires == 1
+    assert static_tables.static_reference("B.46").n_contact_wires == 1
     assert "simple catenary equipment with single contact wire and stitched catenary" in text
 
 
@@ -776,7 +789,7 @@ _STATIC_ROWS = {  # StaticPoint attribute: row label in Tables A.2-A.4
 @pytest.mark.parametrize("table", ANNEX_A_TABLES)
 def test_source_annex_a_static_tables(table):
     block = _block(_seed(_EN50318_TEXT), table)
-    pts = t.static_reference(table).points
+    pts = static_tables.static_reference(table).points
     for attr, labels in _STATIC_ROWS.items():
         labels = (labels,) if isinstance(labels, str) else labels
         rows = [r for s in block if s.split("\t")[0].strip() in labels for r in [s.split("\t")]]
@@ -786,7 +799,7 @@ def test_source_annex_a_static_tables(table):
             assert all(v is None for v in got), (table, attr)
             continue
         assert [_opt_num(c) for c in cells] == got, (table, attr)
-    ref = t.static_reference(table)
+    ref = static_tables.static_reference(table)
     text = "\n".join(_seed(_EN50318_TEXT))
     assert f"Table {table}" in text and f"constant vertical force of {ref.force_N:g} N" in text
 
@@ -794,7 +807,7 @@ def test_source_annex_a_static_tables(table):
 def test_source_table_b46():
     lines = _seed(_EN50318_TEXT)
     block = _block(lines, "B.46")
-    ref = t.static_reference("B.46")
+    ref = static_tables.static_reference("B.46")
     (pos,) = _rows(block, "Position inside of span [m]")
     for span in ref.spans:
         assert [_num(c) for c in pos] == [p.x_m for p in span.points]
@@ -845,8 +858,10 @@ def _range(cell: str) -> tuple[float, float]:
 @pytest.mark.parametrize("table", ("A.6", "A.7", "A.8"))
 def test_source_reference_ranges(table):
     block = _block(_seed(_EN50318_TEXT), table)
-    ids = [r.id for r in t.reference_combinations() if r.results_table == table]
-    cols = [(cid, p) for cid in ids for p in t.reference_ranges_header(cid).pantographs]
+    ids = [r.id for r in reference_model.reference_combinations() if r.results_table == table]
+    cols = [
+        (cid, p) for cid in ids for p in dynamic_tables.reference_ranges_header(cid).pantographs
+    ]
     (speed,) = _rows(block, "Speed [km/h]")
     (dist,) = _rows(block, "Pantograph distance [m]")
     (pants,) = _rows(block, "Nr of")
@@ -854,7 +869,7 @@ def test_source_reference_ranges(table):
     for (cid, _), s, d in zip(
         cols, _merged(speed, len(cols)), _merged(dist, len(cols)), strict=True
     ):
-        head = t.reference_ranges_header(cid)
+        head = dynamic_tables.reference_ranges_header(cid)
         assert (_num(s), _num(d)) == (head.speed_kmh, head.pantograph_distance_m)
     seen = set()
     for key, label in _RANGE_ROWS.items():
@@ -864,7 +879,12 @@ def test_source_reference_ranges(table):
             continue
         (cells,) = rows
         for (cid, pant), cell in zip(cols, _merged(cells, len(cols)), strict=True):
-            assert _range(cell) == t.reference_ranges(cid)[pant][key], (table, cid, pant, key)
+            assert _range(cell) == dynamic_tables.reference_ranges(cid)[pant][key], (
+                table,
+                cid,
+                pant,
+                key,
+            )
         seen.add(key)
     assert seen == RANGE_QUANTITIES
 
@@ -872,7 +892,7 @@ def test_source_reference_ranges(table):
 @pytest.mark.parametrize("table", ("B.40", "B.47"))
 def test_source_line_tests(table):
     block = _block(_seed(_EN50318_TEXT), table)
-    lt = t.line_test(table)
+    lt = line_tests.line_test(table)
     (speed,) = _rows(block, "Speed [km/h]")
     assert _num(speed[0]) == lt.speed_kmh
     dist = _rows(block, "Pantograph distance [m]")
@@ -905,15 +925,15 @@ def test_source_en50367():
         text,
     )
     assert eq, "eq. (3.1) not found"
-    lo, hi = t.en50367_criteria().mean_force_branches
+    lo, hi = en50367.en50367_criteria().mean_force_branches
     assert (float(eq[1]), float(eq[2]), float(eq[3])) == (lo.a_N_per_kmh2, lo.b_N, lo.v_max_kmh)
     assert (float(eq[4]), float(eq[5]), float(eq[6])) == (hi.a_N_per_kmh2, hi.b_N, hi.v_min_kmh)
     table52 = {
         float(m[1]): float(m[2])
         for m in re.finditer(r"^\d+%\t([\d.]+)\t([\d.]+)\t", text, flags=re.MULTILINE)
     }
-    assert table52 == dict(t.en50367_check_values())
-    c = t.en50367_criteria()
+    assert table52 == dict(en50367.en50367_check_values())
+    c = en50367.en50367_criteria()
     assert f"Maximum contact force must not exceed {c.max_force_N:g} N." in text
     assert f"must not exceed {c.sigma_max_factor * 100:g}% of the mean contact force" in text
     (l1, l2) = c.contact_loss_limits
@@ -942,7 +962,7 @@ def _numbers(node, path=()):
 
 
 def _digest(name: str) -> str:
-    items = sorted(_numbers(t._load(name)))
+    items = sorted(_numbers(source.load(name)))
     return hashlib.sha256(json.dumps(items).encode()).hexdigest()[:16]
 
 
@@ -950,8 +970,8 @@ def _digest(name: str) -> str:
 # source text above passed. It changes with any digit; after an intended edit, run the source
 # comparison (seed texts present) and then update the digest.
 PINNED_DIGESTS = {
-    t.EN50318_FILE: "b5c8abb4bf01b57a",
-    t.EN50367_FILE: "3b0228fecfd1d78e",
+    source.EN50318_FILE: "b5c8abb4bf01b57a",
+    source.EN50367_FILE: "3b0228fecfd1d78e",
 }
 
 
@@ -963,6 +983,6 @@ def test_transcribed_numbers_pinned(name):
 
 
 def test_speed_allowance_of_10_3_4_is_the_source_text():
-    assert t.speed_allowance_wave_fraction() == 0.05
+    assert analysis.speed_allowance_wave_fraction() == 0.05
     text = "\n".join(_seed(_EN50318_TEXT))
     assert "validation speed increased by 5 % of the wave propagation velocity" in text

@@ -9,10 +9,12 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from ocl_sim.batch.sweep import cache_key, complete_result, load_sweep
+from ocl_sim.batch.cases import cache_key
+from ocl_sim.batch.executors import complete_result
+from ocl_sim.batch.plan import load_sweep
 from ocl_sim.cli import app
 from ocl_sim.errors import ScenarioError
-from ocl_sim.spec.loader import format_loc
+from ocl_sim.spec.locations import format_loc
 from ocl_sim.spec.sweep import parse_field_path
 
 ROOT = Path(__file__).resolve().parents[3]

@@ -9,7 +9,7 @@ from pathlib import Path
 
 from typer.testing import CliRunner
 
-from ocl_sim.batch.sweep import case_ids
+from ocl_sim.batch.cases import case_ids
 from ocl_sim.cli import app
 from ocl_sim.spec.sweep import SweepSpec
 

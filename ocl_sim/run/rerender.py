@@ -1,11 +1,14 @@
 """Re-render the HTML report of a finished run folder (``ocl report RUN_DIR``).
 
+In ``run/``, not ``report/``: it prepares the run again (:func:`ocl_sim.run.prepare.prepare`)
+before it renders.
+
 A run folder (docs/results.md) holds everything the report is made of: the resolved scenario,
 ``summary.json`` and ``timeseries.h5``. Rendering again needs no simulation — only the compiled
 model and its static equilibrium, which are cheap and deterministic — so a report can be
 refreshed after a change of the template or the plots, or rendered for a run whose report
 was deleted. The folder must be one run's, unchanged
-(:func:`ocl_sim.results.files.read_run_folder`):
+(:func:`ocl_sim.run.folder.read_run_folder`):
 every file has the SHA-256 that ``manifest.json`` records, ``summary.json`` has the structure
 of docs/results.md and the resolved scenario's SHA-256 is its ``input_sha256``. The new
 ``report.html`` replaces the old one in one rename; on any error nothing is written.
@@ -15,8 +18,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import jinja2
+
 from ocl_sim.errors import ScenarioError
-from ocl_sim.results.files import BOUND_FILES
+from ocl_sim.report.run import render_run_report
+from ocl_sim.results.atomic import write_text_atomic
+from ocl_sim.results.manifest import BOUND_FILES
+from ocl_sim.run.folder import read_run_folder
+from ocl_sim.run.prepare import prepare
 
 __all__ = ["RUN_FILES", "render_folder_report", "rerender_report", "verify_run_folder"]
 
@@ -31,10 +40,8 @@ def verify_run_folder(run_dir: Path) -> None:
     Raises
     ------
     ScenarioError
-        As :func:`ocl_sim.results.files.read_run_folder` (exit status 2).
+        As :func:`ocl_sim.run.folder.read_run_folder` (exit status 2).
     """
-    from ocl_sim.results.files import read_run_folder
-
     read_run_folder(Path(run_dir), series=False)
 
 
@@ -47,12 +54,6 @@ def render_folder_report(run_dir: Path, date: str | None = None) -> str:
         The folder's files do not belong together, were edited or cannot be read, or
         ``summary.json`` cannot be rendered (exit status 2).
     """
-    import jinja2
-
-    from ocl_sim.report.run import render_run_report
-    from ocl_sim.results.files import read_run_folder
-    from ocl_sim.run.pipeline import prepare
-
     run = read_run_folder(Path(run_dir))
     prep = prepare(run.loaded.scenario)
     try:
@@ -96,8 +97,6 @@ def rerender_report(run_dir: Path, date: str | None = None) -> Path:
         ``manifest.json`` (edited, or of different runs) or are malformed, or the resolved
         scenario is not the one ``summary.json`` was computed from (exit status 2).
     """
-    from ocl_sim.results.atomic import write_text_atomic
-
     html = render_folder_report(run_dir, date=date)
     target = Path(run_dir) / "report.html"
     write_text_atomic(target, html)

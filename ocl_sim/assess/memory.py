@@ -1,0 +1,307 @@
+"""Memory of a run, estimated from the scenario before anything is built (issue 13).
+
+:func:`memory_estimate` (a lower bound of what a run needs) against
+:func:`machine_memory_bytes`: :func:`memory_problems` refuses a model that cannot fit, one of the
+plausibility errors of :func:`ocl_sim.assess.plausibility.plausibility_problems` (exit status 2
+before the run rather than a ``MemoryError`` after minutes).
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import os
+from dataclasses import dataclass
+
+from ocl_sim.assess.quantities import contact_wave_speed_m_s, span_lengths_m, speed_m_s
+from ocl_sim.solve.banded import WINDOW_TOLERANCE
+from ocl_sim.spec.locations import Loc
+from ocl_sim.spec.rules import Problem, line_extent_m
+from ocl_sim.spec.scenario import Scenario
+
+__all__ = [
+    "BYTES_BASE",
+    "BYTES_PER_DOF",
+    "COLUMN_CACHE_SLOTS",
+    "MemoryEstimate",
+    "machine_memory_bytes",
+    "memory_estimate",
+    "memory_problems",
+]
+
+#: Memory of the interpreter with the tool's libraries loaded, before any model [bytes]
+#: (``benchmarks/``: 130–190 MB with the report's libraries).
+BYTES_BASE = 150 * 2**20
+#: Memory per degree of freedom of the model [bytes]: compiled model and equilibrium
+#: (0.75 kB/DOF measured up to 440 000 DOFs) plus the solver's matrices, banded factors and
+#: state vectors (≈ 0.5–0.8 kB/DOF; 1.2 kB/DOF measured in all for a 21 000-DOF line).
+BYTES_PER_DOF = 1500
+#: Slots of the dynamic solver's column cache (``ColumnCache(factor, capacity=4096)`` in
+#: :func:`ocl_sim.solve.dynamic.simulate`); each slot holds one column of ``A⁻¹`` on its window,
+#: or the whole column once one window is wider than a slot (:mod:`ocl_sim.solve.banded`).
+COLUMN_CACHE_SLOTS = 4096
+#: Width of a slot in units of the half-bandwidth + 1 (``2 × 16 (kd + 1)``, ``ColumnCache``).
+_SLOT_BANDWIDTHS = 32
+#: ``kd + 1`` per wire at one chainage (measured 6–8 for two wires; the larger, so that the
+#: estimate predicts full-width columns only where they surely happen).
+_BANDWIDTH_PER_WIRE = 4
+#: Extra nodes per key position (support, dropper) beside the regular ones: the key itself and
+#: the boundary-layer nodes either side (:func:`ocl_sim.model.mesh.node_chainages`; 2.4 measured
+#: on the Annex A lines at 0.5 m).
+_NODES_PER_KEY = 2
+#: Simulated time after the rearmost pantograph left the section (``ocl_sim.run.plan.TAIL_S``) [s].
+_TAIL_S = 0.25
+_BYTES_PER_GIB = 2.0**30
+
+
+@dataclass(frozen=True)
+class MemoryEstimate:
+    """What a run of a scenario needs in memory (:func:`memory_estimate`).
+
+    Attributes
+    ----------
+    line_length_m
+        Length of the line (first to last support) [m].
+    n_dof
+        Estimated degrees of freedom of the model.
+    n_steps
+        Estimated time steps of one passage.
+    full_width_columns
+        Whether the dynamic solver's column windows are predicted wider than its cache slots
+        (then every slot holds a whole column).
+    dof_bytes, column_bytes, step_bytes
+        The three parts [bytes]: per DOF, the column cache, the recorded time histories.
+    total_bytes
+        Their sum with :data:`BYTES_BASE` [bytes].
+    """
+
+    line_length_m: float
+    n_dof: int
+    n_steps: int
+    full_width_columns: bool
+    dof_bytes: float
+    column_bytes: float
+    step_bytes: float
+    total_bytes: float
+
+    def text(self) -> str:
+        """The estimate and its parts in one line (GiB)."""
+        g = _BYTES_PER_GIB
+        cols = "whole columns" if self.full_width_columns else "windowed columns"
+        return (
+            f"about {self.total_bytes / g:.1f} GiB: {self.n_dof:,} DOFs on "
+            f"{self.line_length_m / 1e3:.3g} km of line ({self.dof_bytes / g:.1f} GiB), the "
+            f"solver's column cache ({cols}, {self.column_bytes / g:.1f} GiB) and "
+            f"{self.n_steps:,} time steps of histories ({self.step_bytes / g:.1f} GiB)"
+        )
+
+
+def _section_end_m(sc: Scenario, lo: float, hi: float) -> float:
+    sec = sc.analysis.section
+    cat = sc.catenary
+    if sec.kind == "chainage":
+        return min(max(float(sec.end_m), lo), hi)
+    if sec.kind == "middle_spans":
+        if cat.uniform is None:
+            return hi
+        n, k = cat.uniform.n_spans, min(sec.n_spans, cat.uniform.n_spans)
+        return lo + ((n - k) // 2 + k) * float(cat.uniform.span_length_m)
+    for tl in cat.tension_lengths or []:
+        if tl.name == sec.end.tension_length and 1 <= sec.end.support <= len(tl.supports):
+            return float(tl.supports[sec.end.support - 1].x_m)
+    return hi
+
+
+def _first_span_m(sc: Scenario, lo: float) -> float:
+    cat = sc.catenary
+    if cat.uniform is not None:
+        return float(cat.uniform.span_length_m)
+    for tl in cat.tension_lengths or []:
+        if abs(tl.supports[0].x_m - lo) < 1e-6:
+            return float(tl.spans[0].length_m)
+    return max(span_lengths_m(sc), default=0.0)
+
+
+def _droppers_of(table) -> int:
+    if table is None:
+        return 0
+    if table.positions_m is not None:
+        return len(table.positions_m)
+    return max(len(table.spacings_m) - 1, 0)
+
+
+def memory_estimate(sc: Scenario) -> MemoryEstimate:
+    """Memory of one run, from the scenario alone (no model is built).
+
+    Derivation (the parts that grow; :mod:`ocl_sim.solve.banded`, :mod:`ocl_sim.solve.dynamic`,
+    ``benchmarks/bench_solver.py``):
+
+    * **DOFs**: every wire (contact wires, messenger, stitch wires) has a node at least every
+      ``solver.element_length_m`` plus about :data:`_NODES_PER_KEY` more at each support and
+      dropper (:func:`ocl_sim.model.mesh.node_chainages`), two DOFs (``w``, ``θ``) a node.
+      :data:`BYTES_PER_DOF` each: the compiled model and its equilibrium, the solver's sparse
+      matrices, banded factors, the static start's cache of 64 whole columns (512 B/DOF) and
+      the state vectors.
+    * **Column cache**: :data:`COLUMN_CACHE_SLOTS` slots of ``32 (kd + 1)`` entries (``kd`` the
+      half-bandwidth, ≈ 4 per wire); where one column of the effective matrix
+      ``A = M/(βΔt²) + (1+α)K`` is wider than a slot, every slot is widened to the whole column
+      (``8 n`` bytes each: 32 kB per DOF). A column decays over ``ℓ = c Δt √(β(1+α))`` (the
+      mass term against the tension: ``m′/(βΔt²) = T(1+α)/ℓ²``), and the solver keeps it until
+      it is below ``10⁻¹⁷`` of its peak (``banded.WINDOW_TOLERANCE``): ``2 ln(10¹⁷) ℓ`` ≈
+      ``39 c Δt`` of line (Newmark), times the DOFs per metre. Checked against the windows the
+      solver chooses: 4.8–9.6 m at 1 ms for 0.05–0.1 m elements, 26–52 m at 10 ms, 52–105 m at
+      20 ms (the continuum length is a lower bound; coarse meshes need more).
+    * **Histories** (one passage): per step the contact track of each pantograph × contact wire
+      (73 B), the recorded and copied forces, heights and stages, and each steady arm's
+      displacement (recorded, copied and filtered: 24 B measured); twice over while the
+      mean-force correction keeps the previous pass. Steps: the rearmost pantograph runs from the
+      middle of the first span (or the given start) to the end of the analysis section, plus
+      0.25 s (:func:`ocl_sim.run.plan.plan_run`).
+
+    The estimate is meant as a lower bound (about 1.2–1.5× below peak resident memory in the
+    measurements of ``docs/benchmarks.md``): a run refused by it would not have fitted.
+
+    Returns
+    -------
+    MemoryEstimate
+    """
+    cat = sc.catenary
+    le = float(sc.solver.element_length_m)
+    n_cw = int(cat.wires.contact.count)
+    lo, hi = line_extent_m(cat)
+    length = max(hi - lo, 0.0)
+    # -- DOFs ------------------------------------------------------------------------------
+    nodes = 0.0
+    n_arms = 0
+    stitch_m = 0.0
+    if cat.uniform is not None:
+        u = cat.uniform
+        keys = (u.n_spans + 1) + u.n_spans * _droppers_of(u.droppers)
+        nodes += (n_cw + 1) * (length / le + _NODES_PER_KEY * keys)
+        n_arms = (u.n_spans - 1) * n_cw
+        if u.stitch_length_m is not None and cat.wires.stitch is not None:
+            stitch_m = (u.n_spans - 1) * float(u.stitch_length_m)
+    else:
+        for tl in cat.tension_lengths or []:
+            extent = tl.supports[-1].x_m - tl.supports[0].x_m
+            drops = sum(_droppers_of(cat.dropper_tables.get(s.droppers or "")) for s in tl.spans)
+            keys = len(tl.supports) + drops
+            nodes += (n_cw + 1) * (extent / le + _NODES_PER_KEY * keys)
+            n_arms += max(len(tl.supports) - 2, 0) * n_cw
+            stitch_m += sum(
+                (s.stitch_before_m or 0.0) + (s.stitch_after_m or 0.0) for s in tl.supports
+            )
+    nodes += stitch_m / le
+    n_dof = int(2 * nodes)
+    dof_bytes = BYTES_PER_DOF * n_dof
+    # -- column cache ------------------------------------------------------------------------
+    s = sc.solver
+    alpha = float(s.hht_alpha) if s.integrator == "hht" else 0.0
+    beta = 0.25 * (1.0 - alpha) ** 2
+    c = contact_wave_speed_m_s(sc)
+    window_m = 2.0 * math.log(1.0 / WINDOW_TOLERANCE) * c * float(s.time_step_s)
+    window_m *= math.sqrt(beta * (1.0 + alpha))
+    dofs_per_m = n_dof / length if length > 0 else 0.0
+    slot = _SLOT_BANDWIDTHS * _BANDWIDTH_PER_WIRE * (n_cw + 1)
+    full = window_m * dofs_per_m > slot
+    column_bytes = COLUMN_CACHE_SLOTS * 8.0 * (n_dof if full else min(slot, n_dof))
+    # -- histories ---------------------------------------------------------------------------
+    v = speed_m_s(sc)
+    dist = [float(p.distance_m) for p in sc.operation.train]
+    end = _section_end_m(sc, lo, hi)
+    if sc.operation.start_chainage_m is not None:
+        rear0 = float(sc.operation.start_chainage_m) - max(dist)
+    else:
+        rear0 = lo + 0.5 * _first_span_m(sc, lo)
+    duration = max(end - rear0, 0.0) / v + _TAIL_S
+    n_steps = int(math.ceil(duration / float(s.time_step_s)))
+    n_p = len(dist)
+    n_q = n_p * n_cw
+    n_z = sum(
+        len(sc.pantographs[p.pantograph].stages)
+        for p in sc.operation.train
+        if p.pantograph in sc.pantographs
+    )
+    n_probe = len(sc.analysis.probes)
+    per_step = 16 + 64 * n_p + 113 * n_q + 16 * n_z + 24 * n_arms + 16 * n_probe
+    series = 8 * (5 * n_p + n_q + n_z + n_arms + n_probe)  # the previous pass's TimeSeries
+    step_bytes = float(n_steps) * (per_step + series)
+    total = BYTES_BASE + dof_bytes + column_bytes + step_bytes
+    return MemoryEstimate(
+        line_length_m=length,
+        n_dof=n_dof,
+        n_steps=n_steps,
+        full_width_columns=full,
+        dof_bytes=float(dof_bytes),
+        column_bytes=float(column_bytes),
+        step_bytes=step_bytes,
+        total_bytes=float(total),
+    )
+
+
+@functools.lru_cache(maxsize=1)
+def machine_memory_bytes() -> int | None:
+    """Physical memory of this machine, or the cgroup limit where lower [bytes].
+
+    ``SC_PAGE_SIZE × SC_PHYS_PAGES``; a cgroup-v2 ``memory.max`` (a container's limit) is taken
+    where it is a number below that. ``None`` where neither can be read (the check is skipped).
+    """
+    try:
+        phys = int(os.sysconf("SC_PAGE_SIZE")) * int(os.sysconf("SC_PHYS_PAGES"))
+    except (ValueError, OSError, AttributeError):
+        phys = None
+    try:
+        with open("/sys/fs/cgroup/memory.max", encoding="ascii") as fh:
+            text = fh.read().strip()
+        limit = int(text) if text.isdigit() else None
+    except OSError:
+        limit = None
+    values = [x for x in (phys, limit) if x]
+    return min(values) if values else None
+
+
+def memory_problems(sc: Scenario, available_bytes: int | None = None) -> list[Problem]:
+    """A model whose memory estimate exceeds the machine's memory.
+
+    :func:`memory_estimate` (a lower bound of what the run needs) against
+    :func:`machine_memory_bytes` (or ``available_bytes``): such a run would end in a
+    ``MemoryError`` or be killed, after minutes. The location is the field that drives the
+    largest part: ``solver.element_length_m`` for the DOFs and the column cache,
+    ``solver.time_step_s`` for the histories where the time step is below the default 1 ms,
+    else the line's layout (``catenary.uniform.n_spans`` or ``catenary.tension_lengths``).
+
+    Parameters
+    ----------
+    sc
+        The scenario.
+    available_bytes
+        Memory to compare with [bytes]; default :func:`machine_memory_bytes`.
+
+    Returns
+    -------
+    list of (location, message)
+    """
+    avail = machine_memory_bytes() if available_bytes is None else int(available_bytes)
+    if not avail:
+        return []
+    est = memory_estimate(sc)
+    if est.total_bytes <= avail:
+        return []
+    cat = sc.catenary
+    layout: Loc = (
+        ("catenary", "uniform", "n_spans")
+        if cat.uniform is not None
+        else ("catenary", "tension_lengths")
+    )
+    if est.dof_bytes + est.column_bytes >= est.step_bytes:
+        loc = ("solver", "element_length_m") if sc.solver.element_length_m < 0.5 else layout
+    else:
+        loc = ("solver", "time_step_s") if sc.solver.time_step_s < 1e-3 else layout
+    return [
+        (
+            loc,
+            f"the run needs {est.text()}; this machine has {avail / _BYTES_PER_GIB:.1f} GiB. "
+            "Expected a model that fits: a coarser solver.element_length_m (default 0.5 m), a "
+            "longer solver.time_step_s (default 0.001 s) or a shorter line",
+        )
+    ]

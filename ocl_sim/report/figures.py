@@ -1,0 +1,154 @@
+"""The plots of the run report: data cut, filtered and decimated from the time series, drawn
+by :mod:`ocl_sim.report.plots` as inline SVG.
+
+Every curve is min/max decimated to about :data:`MAX_PLOT_POINTS` points (peaks kept); the
+spectrum is :func:`ocl_sim.post.bands.amplitude_spectrum` of the unfiltered contact force in
+the analysis section.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ocl_sim.post.bands import amplitude_spectrum
+from ocl_sim.post.filters import butterworth_lowpass
+from ocl_sim.report import plots
+
+__all__ = ["MAX_PLOT_POINTS", "decimate", "report_figures"]
+
+#: Largest number of points of one curve in a plot (longer series are min/max decimated).
+MAX_PLOT_POINTS = 3000
+
+
+def decimate(x: np.ndarray, *ys: np.ndarray, n_max: int = MAX_PLOT_POINTS):
+    """Min/max decimation of curves sharing ``x`` to about ``n_max`` points (peaks kept)."""
+    n = x.size
+    if n <= n_max:
+        return (x, *ys)
+    buckets = n_max // 2
+    edges = np.linspace(0, n, buckets + 1).astype(int)
+    idx = []
+    ref = ys[0]
+    for a, b in zip(edges[:-1], edges[1:], strict=True):
+        if b <= a:
+            continue
+        seg = ref[a:b]
+        i, j = a + int(np.argmin(seg)), a + int(np.argmax(seg))
+        idx.extend(sorted({i, j}))
+    ii = np.asarray(idx, dtype=int)
+    return (x[ii], *(y[ii] for y in ys))
+
+
+def _section_mask(x: np.ndarray, section: tuple[float, float]) -> np.ndarray:
+    return (x >= section[0] - 1e-9) & (x <= section[1] + 1e-9)
+
+
+def report_figures(summary: dict, series, scenario, static: dict | None) -> dict[str, str]:
+    """The inline SVG plots of ``report.html``, by name (``contact_force``, ``histogram``,
+    ``spectrum``, ``uplift``, ``contact_point_height`` and, with a static result,
+    ``elasticity``).
+
+    Parameters
+    ----------
+    summary
+        The run's ``summary.json`` content.
+    series
+        The run's :class:`~ocl_sim.results.timeseries.TimeSeries`.
+    scenario
+        The scenario that was run (filter of the plots).
+    static
+        The static result shown in the report (:func:`ocl_sim.report.static.static_for_report`),
+        or None.
+    """
+    flt = scenario.analysis.filter
+    dt_s = series.dt_s
+    section = tuple(summary["analysis_section_m"])
+    supports_x = np.unique(np.round(np.asarray(series.support_x_m, dtype=float), 3))
+
+    def lowpass(x: np.ndarray) -> np.ndarray:
+        return butterworth_lowpass(x, dt_s, flt.order, flt.cutoff_Hz, zero_phase=flt.zero_phase)
+
+    labels = [
+        f"pantograph {p['index']} ({p.get('name', '')})".replace(" ()", "")
+        for p in summary["pantographs"]
+    ]
+    force_traces, height_traces, spectra = [], [], []
+    for i in range(series.n_pantographs):
+        x = np.asarray(series.contact_x_m[i], dtype=float)
+        F = np.asarray(series.contact_force_N[i], dtype=float)
+        Ff = lowpass(F)
+        xs, raw = decimate(x, F)
+        xf, filt = decimate(x, Ff)
+        force_traces.append(
+            {"label": labels[i], "x_m": xs, "raw_N": raw, "filtered_x_m": xf, "filtered_N": filt}
+        )
+        h = 1e3 * lowpass(np.asarray(series.contact_point_height_m[i], dtype=float))
+        xh, hh = decimate(x, h)
+        height_traces.append({"label": labels[i], "x_m": xh, "height_mm": hh})
+        sel = _section_mask(x, section)
+        Fs = F[sel]
+        if Fs.size > 16 and np.all(np.isfinite(Fs)):
+            f_Hz, amp = amplitude_spectrum(Fs, dt_s)
+        else:
+            f_Hz, amp = np.zeros(0), np.zeros(0)
+        keep = f_Hz <= 25.0
+        p = summary["pantographs"][i]
+        spectra.append(
+            {
+                "label": labels[i],
+                "f_Hz": f_Hz[keep],
+                "amplitude_N": amp[keep],
+                "std_0_5_N": p["std_0_5_N"] if p["std_0_5_N"] is not None else float("nan"),
+                "std_5_20_N": p["std_5_20_N"] if p["std_5_20_N"] is not None else float("nan"),
+            }
+        )
+    histograms = []
+    for label, p in zip(labels, summary["pantographs"], strict=True):
+        hist = p.get("histogram") or {"edges_N": [], "counts": []}
+        histograms.append(
+            {
+                "label": label,
+                "edges_N": hist["edges_N"],
+                "counts": hist["counts"],
+                "mean_N": _nan(p["mean_N"]),
+                "std_N": _nan(p["std_N"]),
+                "skewness": _nan(p["skewness"]),
+                "excess_kurtosis": _nan(p["excess_kurtosis"]),
+            }
+        )
+    uplifts = [
+        {
+            "label": label,
+            "points": [
+                (u["x_m"], u["uplift_mm"])
+                for u in p["uplift_at_supports"]
+                if u["uplift_mm"] is not None and np.isfinite(u["uplift_mm"])
+            ],
+        }
+        for label, p in zip(labels, summary["pantographs"], strict=True)
+    ]
+    out = {
+        "contact_force": plots.contact_force_svg(
+            force_traces, supports_x, section, float(flt.cutoff_Hz)
+        ),
+        "histogram": plots.force_histogram_svg(histograms),
+        "spectrum": plots.force_spectrum_svg(spectra),
+        "uplift": plots.support_uplift_svg(uplifts, section),
+        "contact_point_height": plots.contact_point_height_svg(height_traces, supports_x, section),
+    }
+    if static is not None and static.get("elasticity_curve"):
+        references = [
+            (c["x_m"], c["reference"])
+            for c in static.get("checks", [])
+            if c["quantity"] == "elasticity"
+        ]
+        out["elasticity"] = plots.elasticity_svg(
+            static["elasticity_curve"], static["points"], references or None
+        )
+    return out
+
+
+def _nan(v: Any) -> float:
+    return float("nan") if v is None else float(v)

@@ -1,0 +1,134 @@
+"""``index.html`` of a sweep: the summary table and plots of the chosen metrics against the
+varied fields (docs/sweeps.md).
+
+Plain data in (the rows and columns of ``summary.csv`` as :mod:`ocl_sim.batch.table` makes
+them), HTML out; rendered with the template ``sweep_index.html``.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import json
+import math
+import re
+from collections.abc import Sequence
+from typing import Any
+
+from ocl_sim import __version__
+from ocl_sim.report.plots import figure_svg, plt
+from ocl_sim.report.templating import environment
+
+__all__ = ["metric_plots", "render_index"]
+
+
+def _number(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def _shown(value: Any) -> str:
+    """A table cell: a number to 4 significant digits, lists and mappings as compact JSON."""
+    if _number(value):
+        return f"{value:.4g}" if isinstance(value, float) else str(value)
+    if value is None:
+        return ""
+    if isinstance(value, (dict, list)):
+        return json.dumps(value, separators=(",", ":"))
+    return str(value)
+
+
+def metric_plots(
+    rows: list[dict[str, Any]],
+    columns: Sequence[str],
+    varied: Sequence[str],
+    metrics: Sequence[str],
+) -> list[dict]:
+    """SVG plots of each metric in ``metrics`` against the first numeric varied field.
+
+    One line per pantograph and combination of the other varied fields; without a numeric
+    varied field, against the case number.
+    """
+    ok = [r for r in rows if r["status"] == "ok" and r["verdict"] != ""]
+    if not ok:
+        return []
+    x_field = next((p for p in varied if all(_number(r[p]) for r in rows)), None)
+    others = [p for p in varied if p != x_field]
+    pants = sorted({int(c.split(".")[0][1:]) for c in columns if re.match(r"p\d+\.", c)})
+    plots = []
+    for metric in metrics:
+        fig, ax = plt.subplots(figsize=(7.0, 3.4))
+        groups: dict[tuple, list[dict]] = {}
+        for r in ok:
+            groups.setdefault(tuple(json.dumps(r[p]) for p in others), []).append(r)
+        for g, members in groups.items():
+            for i in pants:
+                pts = [
+                    (r[x_field] if x_field else rows.index(r) + 1, r.get(f"p{i}.{metric}"))
+                    for r in members
+                ]
+                pts = sorted((x, y) for x, y in pts if _number(y) and math.isfinite(y))
+                if not pts:
+                    continue
+                label = f"pantograph {i}" + "".join(
+                    f", {p.split('.')[-1]}={v}" for p, v in zip(others, g, strict=True)
+                )
+                xs, ys = zip(*pts, strict=True)
+                ax.plot(xs, ys, "o-", ms=4, lw=1.3, label=label)
+        ax.ticklabel_format(axis="y", useOffset=False)
+        ax.set_xlabel(x_field or "case")
+        ax.set_ylabel(metric)
+        ax.grid(alpha=0.3)
+        if ax.lines:
+            ax.legend(fontsize=7)
+        plots.append({"metric": metric, "x": x_field or "case", "svg": figure_svg(fig)})
+    return plots
+
+
+def render_index(
+    name: str,
+    description: str | None,
+    base: str,
+    rows: list[dict[str, Any]],
+    columns: Sequence[str],
+    varied: Sequence[str],
+    metrics: Sequence[str],
+) -> str:
+    """``index.html``: the summary table (every column but ``error``; a row's ``_report`` links
+    its case) and :func:`metric_plots`.
+
+    Parameters
+    ----------
+    name, description
+        The sweep's (``sweep.name``, ``sweep.description``).
+    base
+        The base scenario file, as shown.
+    rows, columns
+        The rows and columns of ``summary.csv``.
+    varied, metrics
+        The fields that take more than one value, the metrics to plot (``sweep.plots``).
+    """
+    shown = [c for c in columns if c != "error"]
+    return (
+        environment()
+        .get_template("sweep_index.html")
+        .render(
+            sweep={"name": name, "description": description},
+            base=base,
+            n_cases=len(rows),
+            n_errors=sum(1 for r in rows if r["status"] == "error"),
+            columns=shown,
+            rows=[
+                {
+                    "case": r["case"],
+                    "report": r["_report"],
+                    "status": r["status"],
+                    "verdict": r["verdict"],
+                    "cells": [_shown(r.get(c)) for c in shown],
+                    "error": r["error"],
+                }
+                for r in rows
+            ],
+            plots=metric_plots(rows, columns, varied, metrics),
+            tool=f"ocl-sim {__version__}",
+            date=dt.datetime.now(dt.UTC).strftime("%Y-%m-%d %H:%M UTC"),
+        )
+    )

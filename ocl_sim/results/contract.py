@@ -1,0 +1,394 @@
+"""The typed contract of ``summary.json`` (docs/results.md), exported to
+``schemas/summary.schema.json`` by ``ocl schema``: read with :meth:`Summary.from_json_file` or
+``Summary.model_validate_json``, write with :meth:`Summary.to_json` (``write_summary``'s bytes).
+
+Unknown keys are refused (``extra="forbid"``: a renamed key is an error, not a default or a
+value derived again, and no file carries keys a reader would ignore); types are strict
+(``"143.1"`` is no number); non-finite numbers are ``null`` (``float | None``). Keys older
+summaries of this version lack are derived where absent, as ``with_strict``, ``check_counts``
+and ``verdict`` (``ocl_sim.assess.checks``) derive them (``run.advisories`` and
+``untrustworthy_reasons``: empty). A :class:`Summary` is consistent, as ``summary_problems``
+checks: its counts and verdicts follow from its checks.
+"""
+
+import json
+import math
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+from pydantic import (
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    ValidationError,
+    model_serializer,
+    model_validator,
+)
+
+from ocl_sim.errors import ScenarioError
+
+
+def _finite_or_none(value: Any) -> Any:
+    return None if isinstance(value, float) and not math.isfinite(value) else value
+
+
+def _number(v: Any) -> bool:
+    return isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
+
+
+#: A computed value: a number, or ``null`` where it is not finite.
+Number = Annotated[float | None, BeforeValidator(_finite_or_none)]
+#: A finite number (the scenario's inputs).
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+Count = Annotated[int, Field(ge=0)]
+Index = Annotated[int, Field(ge=1)]
+Sha256 = Annotated[str, Field(pattern=r"^[0-9a-f]{64}$")]
+#: By the checks; ``"none"`` without; ``"untrustworthy"``: the sanity check failed, checks void.
+Verdict = Literal["pass", "fail", "none", "untrustworthy"]
+
+
+def _optional(**constraints: Any) -> Any:
+    """A key that may be absent (and is then derived, or left out): no default in the schema."""
+    return Field(None, json_schema_extra=lambda schema: schema.pop("default", None), **constraints)
+
+
+_CONFIG = ConfigDict(extra="forbid", frozen=True, strict=True, use_attribute_docstrings=True)
+
+
+class _Model(BaseModel):
+    model_config = _CONFIG
+
+
+class FilterInfo(_Model):
+    """The low-pass filter applied before the time-domain statistics (EN 50318:2018, 9.1)."""
+
+    kind: Literal["butterworth"]
+    order: Index
+    """Design order n of the Butterworth filter [-]."""
+    cutoff_Hz: Finite
+    """The −3 dB frequency of the response as applied [Hz]."""
+    design_cutoff_Hz: Finite
+    """Frequency of the analog prototype [Hz] (above ``cutoff_Hz`` for a zero-phase pass)."""
+    zero_phase: bool
+    """Applied forwards and backwards (no phase lag)."""
+    effective_order: Index
+    """Roll-off order of the applied response: 2n for a zero-phase pass, else n [-]."""
+    note: str
+    """The filter in words, as the results state it (9.1)."""
+
+
+class SolverSettings(_Model):
+    """The numerical settings the run used (scenario ``solver``)."""
+
+    element_length_m: Finite
+    """Largest wire element length [m]."""
+    time_step_s: Finite
+    integrator: Literal["newmark", "hht"]
+    """Newmark average acceleration, or HHT-α."""
+    contact_stiffness_N_m: Finite
+    """Penalty stiffness of the unilateral contact [N/m]."""
+    hht_alpha: Finite
+    """HHT-α parameter used (0 for Newmark) [-]."""
+    rayleigh_on: Literal["wires", "wires_and_droppers", "line"]
+    """Matrices carrying the Rayleigh damping term."""
+
+
+class RunInfo(_Model):
+    """Where the pantographs started and how far they ran before the section (clause 8)."""
+
+    leading_x0_m: Number
+    """Chainage of the leading pantograph at t = 0 [m]."""
+    start_x_m: list[Number]
+    """Start chainage of each pantograph, leading first [m]."""
+    run_in_m: list[Number]
+    """Distance each pantograph ran before the analysis section [m]."""
+    duration_s: Number
+    end_clearance_m: Number
+    """Distance of the leading pantograph from the end of the line at the end [m]."""
+    uplift_force_N: list[Number]
+    """Static uplift force of each pantograph finally used [N]."""
+    passes: Index
+    """Runs made (more than 1 where the uplift was corrected to meet the mean force)."""
+    advisories: list[str] = []
+    """Notes that are not errors (run-in, time step, plausibility); empty where absent."""
+
+
+class SlackDropper(_Model):
+    """A dropper slack at rest: its given length exceeds the wires' distance."""
+
+    tension_length: str
+    span: Index
+    """Span of the tension length, 1-based."""
+    x_m: Finite
+    gap_mm: Finite
+    """Length minus the wires' distance [mm]."""
+
+
+class EquilibriumInfo(_Model):
+    """The static state the run starts from (docs/static.md section 3)."""
+
+    droppers: Count
+    slack_at_rest: list[SlackDropper]
+
+
+class UpliftAtSupport(_Model):
+    """Maximum uplift at one support of the analysis section (9.3)."""
+
+    support: str
+    """``<tension length>/<support number>``, ``/cw2`` for a second contact wire."""
+    x_m: Finite
+    uplift_mm: Number
+    """Maximum filtered contact-wire displacement in the pantograph's passage [mm]."""
+    label: str = _optional(min_length=1)
+    """The support's source label (``SupportSpec.label``, e.g. ``"M13"``); absent (None) without."""
+
+    @model_serializer(mode="wrap")
+    def _omit_absent_label(self, handler: Any) -> dict[str, Any]:
+        out = handler(self)
+        if out.get("label") is None:
+            out.pop("label", None)
+        return out
+
+
+class Band(_Model):
+    """σ of the contact force in one band of ``analysis.bands`` (11.4)."""
+
+    low_Hz: Finite
+    high_Hz: Finite
+    std_N: Number
+    """σ of the unfiltered force in ``(low_Hz, high_Hz]``, by FFT over the section [N]."""
+
+
+class Histogram(_Model):
+    """Histogram of the filtered contact force over the section (9.2)."""
+
+    edges_N: list[Finite]
+    """Bin edges [N], one more than ``counts``."""
+    counts: list[Count]
+
+
+class PantographResult(_Model):
+    """The clause-9 results of one pantograph over the analysis section: time-domain values of
+    the force filtered by ``filter`` (9.1), band σ by FFT of the unfiltered force (11.4)."""
+
+    index: Index
+    """1 = leading pantograph (A.4 NOTE 2)."""
+    name: str
+    mean_N: Number
+    """Mean contact force F_m (9.2; Tables A.6–A.8; Table 2: ±2.5 N) [N]."""
+    std_N: Number
+    """Standard deviation σ, divisor n − 1 (9.2; Tables A.6–A.8; Table 2: ±20 %) [N]."""
+    std_0_5_N: Number
+    """σ in 0–5 Hz, FFT of the unfiltered force (11.4; Tables A.6–A.8; Table 2) [N]."""
+    std_5_20_N: Number
+    """σ in 5–20 Hz (11.4; Tables A.6–A.8; Table 2) [N]."""
+    std_0_20_N: Number
+    """σ in 0–20 Hz (11.4; Table 2) [N]."""
+    max_N: Number
+    """Maximum of the filtered force (9.2; Tables A.6–A.8) [N]."""
+    min_N: Number
+    """Minimum of the filtered force (9.2; Tables A.6–A.8) [N]."""
+    stat_max_N: Number
+    """Statistical maximum F_m + 3σ (9.2) [N]."""
+    stat_min_N: Number
+    """Statistical minimum F_m − 3σ (9.2) [N]."""
+    skewness: Number
+    """Skewness of the filtered force (9.2, eq. 1) [-]."""
+    excess_kurtosis: Number
+    """Excess kurtosis of the filtered force (9.2, eq. 2) [-]."""
+    contact_loss_pct: Number
+    """Share of time with F ≤ 0 of the 0–20 Hz force (3.11, 9.1; Tables A.6–A.8) [%]."""
+    contact_loss_unfiltered_pct: Number
+    """The same share of the unfiltered penalty force, informative only [%]."""
+    contact_point_range_mm: Number
+    """Contact-point height range in the longest span, overlaps excluded (10.2; A.6–A.8) [mm]."""
+    max_uplift_support_mm: Number
+    """Largest uplift at the section's supports (9.3; A.6–A.8; Table 2: −10/+20 mm) [mm]."""
+    contact_point_range_per_span_mm: list[Number]
+    """Contact-point range in every span of the section [mm]."""
+    uplift_at_supports: list[UpliftAtSupport]
+    bands: list[Band]
+    histogram: Histogram
+    n_samples: Count
+    """Samples in the section (one per time step)."""
+    mean_lowest_stage_mm: Number
+    """Mean displacement of the lowest pantograph mass from its working position [mm]."""
+
+
+def printed_decimals(*values: float) -> int:
+    """Decimals a table prints ``values`` with (0–4): the precision of a range of A.6–A.8."""
+    for d in range(4):
+        if all(abs(round(v, d) - v) < 1e-9 for v in values):
+            return d
+    return 4
+
+
+class Check(_Model):
+    """One result against its range: Tables A.6–A.8 (reference models, A.4, 11.4) or the
+    measured value ± the tolerance of Table 2 (line tests, 10.2; Tables B.40, B.47)."""
+
+    quantity: str
+    """The table's quantity (``mean_force_N``, ``sigma_0_5Hz_N``, ``uplift_M13_mm``, …)."""
+    pantograph: Index
+    value: Number
+    """The result compared."""
+    shown: Number = _optional()
+    """``value`` at the precision of the range (86.32 against "71 to 86": 86). Derived."""
+    lower: Number
+    upper: Number
+    passed: bool
+    """``lower ≤ shown ≤ upper`` (contact loss: ``value ≤ upper``), the verdict's basis."""
+    passed_strict: bool = _optional()
+    """``lower ≤ value ≤ upper`` without rounding. Derived where absent."""
+    clause: str
+    """Clause and table of the range, e.g. ``"A.4, Table A.6"``."""
+
+    @model_validator(mode="before")
+    @classmethod
+    def _derive_strict(cls, data: Any) -> Any:
+        """``shown``/``passed_strict`` of an older check, as ``with_strict`` derives them."""
+        if not isinstance(data, dict) or ("shown" in data and "passed_strict" in data):
+            return data
+        v, lo, hi = data.get("value"), data.get("lower"), data.get("upper")
+        rounded = (
+            "Table A." in str(data.get("clause")) and data.get("quantity") != "contact_loss_pct"
+        )
+        if rounded and all(_number(x) for x in (v, lo, hi)):
+            derived = {"shown": round(v, printed_decimals(lo, hi)), "passed_strict": lo <= v <= hi}
+        else:
+            derived = {"shown": v, "passed_strict": data.get("passed")}
+        return derived | data
+
+
+class CheckCounts(_Model):
+    """How many checks passed, at printed precision and strictly (top-level keys)."""
+
+    checks_total: Count
+    checks_passed: Count
+    checks_passed_strict: Count
+
+    @classmethod
+    def of(cls, checks: list[Check]) -> "CheckCounts":
+        """The counts of ``checks``."""
+        return cls(
+            checks_total=len(checks),
+            checks_passed=sum(c.passed for c in checks),
+            checks_passed_strict=sum(c.passed_strict for c in checks),
+        )
+
+
+def _verdict(passed: list[bool], reasons: list[str]) -> Verdict:
+    if reasons:
+        return "untrustworthy"
+    return "none" if not passed else "pass" if all(passed) else "fail"
+
+
+class Summary(_Model):
+    """``summary.json``: the clause-9 results of every pantograph, the checks and the verdict."""
+
+    scenario: str
+    ocl_sim_version: str
+    """Version of ocl-sim that wrote the file."""
+    input_sha256: Sha256
+    """SHA-256 of ``scenario.resolved.yaml``: what defines the run."""
+    input_files: dict[str, Sha256]
+    """SHA-256 of every file read, by path."""
+    speed_kmh: Finite
+    filter: FilterInfo
+    analysis_section_m: Annotated[list[Finite], Field(min_length=2, max_length=2)]
+    """Start and end chainage of the analysis section (8, 10.2, 11.3) [m]."""
+    solver: SolverSettings
+    run: RunInfo
+    equilibrium: EquilibriumInfo
+    pantographs: Annotated[list[PantographResult], Field(min_length=1)]
+    """Leading first."""
+    checks: list[Check]
+    checks_total: Count = _optional()
+    """Number of checks. Derived where absent (older summaries), like the next five keys."""
+    checks_passed: Count = _optional()
+    """Checks passed at the printed precision."""
+    checks_passed_strict: Count = _optional()
+    """Checks passed without rounding."""
+    trustworthy: bool = _optional()
+    """The result sanity check found no reason (``untrustworthy_reasons`` empty)."""
+    untrustworthy_reasons: list[str] = []
+    """Why the results cannot be trusted (``result_sanity_reasons``); empty where absent."""
+    verdict: Verdict
+    """By ``passed`` (printed precision): the run's verdict and exit status."""
+    verdict_strict: Verdict = _optional()
+    """By ``passed_strict``."""
+
+    @model_validator(mode="after")
+    def _derive_and_check(self) -> "Summary":
+        """Fill the keys older files lack; refuse what does not follow from the checks."""
+        reasons, checks, panto = self.untrustworthy_reasons, self.checks, self.pantographs
+        derived: dict[str, Any] = CheckCounts.of(checks).model_dump() | {
+            "trustworthy": not reasons,
+            "verdict_strict": _verdict([c.passed_strict for c in checks], reasons),
+        }
+        for key, value in derived.items():
+            if getattr(self, key) is None:
+                object.__setattr__(self, key, value)
+                self.__pydantic_fields_set__.add(key)
+        derived["verdict"] = _verdict([c.passed for c in checks], reasons)
+        out = []
+        n0 = len(panto[0].uplift_at_supports)
+        for i, p in enumerate(panto):
+            if p.index != i + 1:
+                out.append(f"pantographs[{i}].index: is {p.index}, expected {i + 1}")
+            if (n := len(p.uplift_at_supports)) != n0:
+                out.append(f"pantographs[{i}].uplift_at_supports: has {n}, expected {n0} entries")
+            if (n := len(p.histogram.counts)) and len(p.histogram.edges_N) != n + 1:
+                out.append(f"pantographs[{i}].histogram.edges_N: expected {n + 1} entries")
+        out += [
+            f"checks[{i}].pantograph: is {c.pantograph}, expected 1 to {len(panto)}"
+            for i, c in enumerate(checks)
+            if c.pantograph > len(panto)
+        ]
+        out += [
+            f"{key}: is {json.dumps(getattr(self, key))}, expected {json.dumps(value)} (from "
+            "checks and untrustworthy_reasons)"
+            for key, value in derived.items()
+            if getattr(self, key) != value
+        ]
+        if out:
+            raise ValueError("\n".join(out))
+        return self
+
+    def to_json(self) -> str:
+        """The text of ``summary.json``, as ``write_summary`` writes it."""
+        return json.dumps(self.model_dump(mode="json"), indent=2, allow_nan=False) + "\n"
+
+    @classmethod
+    def problems(cls, data: Any) -> list[str]:
+        """Why ``data`` (parsed JSON, or JSON text or bytes) is no summary, one line per problem
+        (``field.path: what is wrong``); empty when it is one."""
+        try:
+            if isinstance(data, str | bytes):
+                cls.model_validate_json(data)
+            else:
+                cls.model_validate(data)
+        except ValidationError as exc:
+            return [line for e in exc.errors() for line in _lines(e)]
+        return []
+
+    @classmethod
+    def from_json_file(cls, path: Path) -> "Summary":
+        """Read and check a ``summary.json``; ``ScenarioError`` (exit 2): one line per problem,
+        ``<path>: field.path: what is wrong``."""
+        path = Path(path)
+        try:
+            data = path.read_bytes()
+        except OSError as exc:
+            raise ScenarioError(f"{path}: cannot be read ({exc.strerror or exc})") from None
+        if problems := cls.problems(data):
+            raise ScenarioError([f"{path}: {line}" for line in problems])
+        return cls.model_validate_json(data)
+
+
+def _lines(error: Any) -> list[str]:
+    """A pydantic error as ``field.path: message`` lines."""
+    where = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in error["loc"])
+    msg = str(error["msg"]).removeprefix("Value error, ")
+    return [f"{where.lstrip('.')}: {line}" if where else line for line in msg.splitlines()]

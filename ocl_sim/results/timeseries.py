@@ -1,0 +1,198 @@
+"""Time histories of a run: ``timeseries.h5`` (EN 50318:2018, 9.1–9.4).
+
+The layout is documented in ``docs/results.md``. Time histories are kept as HDF5 (one open,
+self-describing binary format that numpy/h5py, MATLAB, Octave, Julia, R and HDFView read);
+every dataset carries its unit in its name and in an ``unit`` attribute.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, BinaryIO
+
+import h5py
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["TIMESERIES_FORMAT_VERSION", "TimeSeries", "read_timeseries", "write_timeseries"]
+
+#: Version of the ``timeseries.h5`` layout (attribute ``format_version`` of the root).
+TIMESERIES_FORMAT_VERSION = 1
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(eq=False)
+class TimeSeries:
+    """Time histories of a run (EN 50318:2018, 9.1–9.4), unfiltered, at every time step.
+
+    Shapes: ``n_t`` samples, ``n_p`` pantographs (leading first), ``n_w`` contact wires,
+    ``n_s`` support points, ``n_r`` probes. Heights are absolute (the model's vertical axis:
+    0 at the nominal contact-wire height at the support for Annex A); displacements are relative
+    to the static equilibrium without pantographs, upwards positive.
+
+    Attributes
+    ----------
+    time_s
+        Sample times [s], shape ``(n_t,)``.
+    pantograph_names
+        Label of each pantograph.
+    contact_x_m
+        Chainage of each pantograph's contact point [m], ``(n_p, n_t)``.
+    contact_force_N
+        Total contact force of each pantograph [N], ``(n_p, n_t)``.
+    contact_force_wire_N
+        Contact force on each contact wire [N], ``(n_p, n_w, n_t)`` (0 where a wire is absent).
+    contact_wire_names
+        Name of each contact wire.
+    contact_point_height_m
+        Height of the contact point [m], ``(n_p, n_t)``: the force-weighted height of the
+        contact wires in contact (the head height while contact is lost).
+    head_height_m
+        Height of the pantograph head (contact strip) [m], ``(n_p, n_t)``.
+    pantograph_displacement_m
+        Per pantograph, displacement of every mass from its static working position [m],
+        ``(n_stages, n_t)``, head first.
+    support_names, support_x_m, support_displacement_m
+        Contact-wire displacement at every support [m], ``(n_s, n_t)``.
+    probe_names, probe_x_m, probe_displacement_m
+        Contact-wire displacement at the probes of ``analysis.probes`` [m], ``(n_r, n_t)``.
+    attributes
+        Free-form metadata (scenario, solver, start positions, ...).
+    """
+
+    time_s: FloatArray
+    pantograph_names: tuple[str, ...]
+    contact_x_m: FloatArray
+    contact_force_N: FloatArray
+    contact_force_wire_N: FloatArray
+    contact_wire_names: tuple[str, ...]
+    contact_point_height_m: FloatArray
+    head_height_m: FloatArray
+    pantograph_displacement_m: tuple[FloatArray, ...]
+    support_names: tuple[str, ...]
+    support_x_m: FloatArray
+    support_displacement_m: FloatArray
+    probe_names: tuple[str, ...]
+    probe_x_m: FloatArray
+    probe_displacement_m: FloatArray
+    attributes: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def dt_s(self) -> float:
+        """Sampling interval [s]."""
+        return float(self.time_s[1] - self.time_s[0]) if self.time_s.size > 1 else 0.0
+
+    @property
+    def n_pantographs(self) -> int:
+        """Number of pantographs."""
+        return len(self.pantograph_names)
+
+
+def _strings(values) -> NDArray:
+    return np.array([str(v).encode("utf-8") for v in values], dtype="S")
+
+
+def _decode(values) -> tuple[str, ...]:
+    return tuple(v.decode("utf-8") if isinstance(v, bytes) else str(v) for v in values)
+
+
+def _attr_value(v: Any) -> Any:
+    if isinstance(v, dict | list | tuple) or v is None:
+        return json.dumps(v)
+    return v
+
+
+def write_timeseries(series: TimeSeries, path: Path) -> Path:
+    """Write the time histories as HDF5 (layout in ``docs/results.md``).
+
+    Parameters
+    ----------
+    series
+        The time histories.
+    path
+        Target file (``timeseries.h5``).
+
+    Returns
+    -------
+    Path
+    """
+    path = Path(path)
+    with h5py.File(path, "w") as f:
+        f.attrs["format"] = "ocl-sim timeseries"
+        f.attrs["format_version"] = TIMESERIES_FORMAT_VERSION
+        for k, v in series.attributes.items():
+            f.attrs[k] = _attr_value(v)
+
+        def put(group, name, data, unit):
+            ds = group.create_dataset(name, data=np.asarray(data), compression="gzip", shuffle=True)
+            ds.attrs["unit"] = unit
+            return ds
+
+        put(f, "time_s", series.time_s, "s")
+        f.create_dataset("contact_wire_names", data=_strings(series.contact_wire_names))
+        g = f.create_group("pantographs")
+        for i, name in enumerate(series.pantograph_names):
+            p = g.create_group(str(i + 1))
+            p.attrs["name"] = name
+            p.attrs["index"] = i + 1
+            put(p, "contact_x_m", series.contact_x_m[i], "m")
+            put(p, "contact_force_N", series.contact_force_N[i], "N")
+            put(p, "contact_force_wire_N", series.contact_force_wire_N[i], "N")
+            put(p, "contact_point_height_m", series.contact_point_height_m[i], "m")
+            put(p, "head_height_m", series.head_height_m[i], "m")
+            put(p, "displacement_m", series.pantograph_displacement_m[i], "m")
+        s = f.create_group("supports")
+        s.create_dataset("names", data=_strings(series.support_names))
+        put(s, "x_m", series.support_x_m, "m")
+        put(s, "displacement_m", series.support_displacement_m.reshape(-1, series.time_s.size), "m")
+        r = f.create_group("probes")
+        r.create_dataset("names", data=_strings(series.probe_names))
+        put(r, "x_m", series.probe_x_m, "m")
+        put(r, "displacement_m", series.probe_displacement_m.reshape(-1, series.time_s.size), "m")
+    return path
+
+
+def read_timeseries(path: Path | BinaryIO) -> TimeSeries:
+    """Read a ``timeseries.h5`` written by :func:`write_timeseries`.
+
+    ``path``: the file, or an open binary file object holding its bytes (as
+    :func:`ocl_sim.run.folder.read_run_folder` does, to parse exactly the bytes whose hash it
+    checked).
+    """
+    with h5py.File(path if hasattr(path, "read") else Path(path), "r") as f:
+        if int(f.attrs.get("format_version", 0)) != TIMESERIES_FORMAT_VERSION:
+            where = "" if hasattr(path, "read") else f"{path}: "
+            raise ValueError(f"{where}not an ocl-sim timeseries file of version 1")
+        keys = sorted(f["pantographs"].keys(), key=int)
+        ps = [f["pantographs"][k] for k in keys]
+        attrs = {}
+        for k, v in f.attrs.items():
+            if k in ("format", "format_version"):
+                continue
+            if isinstance(v, str):
+                try:
+                    v = json.loads(v)
+                except ValueError:
+                    pass
+            attrs[k] = v.item() if isinstance(v, np.generic) else v
+        return TimeSeries(
+            time_s=f["time_s"][()],
+            pantograph_names=tuple(str(p.attrs["name"]) for p in ps),
+            contact_x_m=np.array([p["contact_x_m"][()] for p in ps]),
+            contact_force_N=np.array([p["contact_force_N"][()] for p in ps]),
+            contact_force_wire_N=np.array([p["contact_force_wire_N"][()] for p in ps]),
+            contact_wire_names=_decode(f["contact_wire_names"][()]),
+            contact_point_height_m=np.array([p["contact_point_height_m"][()] for p in ps]),
+            head_height_m=np.array([p["head_height_m"][()] for p in ps]),
+            pantograph_displacement_m=tuple(p["displacement_m"][()] for p in ps),
+            support_names=_decode(f["supports/names"][()]),
+            support_x_m=f["supports/x_m"][()],
+            support_displacement_m=f["supports/displacement_m"][()],
+            probe_names=_decode(f["probes/names"][()]),
+            probe_x_m=f["probes/x_m"][()],
+            probe_displacement_m=f["probes/displacement_m"][()],
+            attributes=attrs,
+        )

@@ -1,0 +1,230 @@
+"""The plan of a run: where the pantographs start, how long it lasts, what the solver gets.
+
+:func:`plan_run` places the train so that the analysis section sees no start-up transient
+(docs/dynamic.md); :func:`target_mean_forces_N`, :func:`pantograph_inputs` and
+:func:`dynamic_settings` turn the scenario's train and ``solver`` into the solver's inputs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from ocl_sim.assess.discretisation import discretisation_advisories
+from ocl_sim.assess.plausibility import plan_advisories
+from ocl_sim.errors import ModelError
+from ocl_sim.model.model import Model
+from ocl_sim.model.pantograph import pantograph_chain, pantograph_matrices, uplift_force_for_mean
+from ocl_sim.run.geometry import analysis_section_m, line_spans, longest_contact_element_m
+from ocl_sim.solve.settings import DynamicSettings, PantographInput
+from ocl_sim.spec.scenario import Scenario
+
+__all__ = [
+    "ADVISORY_RUN_IN_SPANS",
+    "END_CLEARANCE_SPANS",
+    "MIN_RUN_IN_SPANS",
+    "TAIL_S",
+    "RunPlan",
+    "dynamic_settings",
+    "pantograph_inputs",
+    "plan_run",
+    "target_mean_forces_N",
+]
+
+#: Shortest run-in of every pantograph before the analysis section [spans] (see docs/dynamic.md).
+MIN_RUN_IN_SPANS = 3.0
+#: Run-in below which a run gets an advisory (clause 8) [spans of the longest span]: on the Annex A
+#: stitched line a run-in of 4.5 / 6.5 spans raised the leading pantograph's σ by 4 / 3 %,
+#: 11.5 spans left it within 1 % of a line twice as long (docs/validation.md, section 2.3).
+ADVISORY_RUN_IN_SPANS = 10.0
+#: Clearance of the leading pantograph from the last anchor when the run ends [spans].
+END_CLEARANCE_SPANS = 1.0
+#: Simulated time after the last pantograph leaves the analysis section [s] (end transients
+#: of the zero-phase filter: a few n/(2π f_c) = 0.05 s for n = 6, f_c = 20 Hz).
+TAIL_S = 0.25
+
+
+@dataclass(frozen=True)
+class RunPlan:
+    """Where the pantographs start and how long the run lasts (see docs/dynamic.md).
+
+    Attributes
+    ----------
+    speed_m_s
+        Train speed [m/s].
+    distances_m
+        Distance of each pantograph behind the leading one [m].
+    leading_x0_m
+        Chainage of the leading pantograph at ``t = 0`` [m].
+    duration_s
+        Simulated time [s].
+    section_m
+        Analysis section [m].
+    run_in_m
+        Distance each pantograph runs before the analysis section [m].
+    end_clearance_m
+        Distance of the leading pantograph from the end of the line when the run stops [m].
+    advisories
+        Notes on the plan that are not errors (a short run-in, clause 8; a time step too
+        coarse for the mesh or for 0–20 Hz,
+        :func:`~ocl_sim.assess.discretisation.discretisation_advisories`).
+    """
+
+    speed_m_s: float
+    distances_m: tuple[float, ...]
+    leading_x0_m: float
+    duration_s: float
+    section_m: tuple[float, float]
+    run_in_m: tuple[float, ...]
+    end_clearance_m: float
+    advisories: tuple[str, ...] = ()
+
+    @property
+    def x0_m(self) -> tuple[float, ...]:
+        """Start chainage of each pantograph [m]."""
+        return tuple(self.leading_x0_m - d for d in self.distances_m)
+
+
+def plan_run(model: Model, scenario: Scenario, settings: DynamicSettings | None = None) -> RunPlan:
+    """Start positions and duration so that the analysis section sees no start-up transient.
+
+    Default (``operation.start_chainage_m`` not given): the rearmost pantograph starts at the
+    middle of the first span, the others ahead of it by the train's spacing. Every pantograph
+    must then run at least :data:`MIN_RUN_IN_SPANS` longest spans before the section; the run
+    ends :data:`TAIL_S` after the rearmost pantograph left the section, and by then the leading
+    one must still be :data:`END_CLEARANCE_SPANS` spans from the end of the line.
+
+    Advisories (not errors): a run-in shorter than :data:`ADVISORY_RUN_IN_SPANS`, a time
+    step too coarse for the mesh or for 0–20 Hz
+    (:func:`~ocl_sim.assess.discretisation.discretisation_advisories`, with the time step and
+    integrator of ``settings``, default the scenario's), and the physical plausibility
+    advisories of :func:`ocl_sim.assess.plausibility.plan_advisories` (v/c above 0.7, an
+    estimated uplift above the system height, droppers far softer than the wires).
+
+    Raises
+    ------
+    ModelError
+        If the line is too short for that (with what to change).
+    """
+    op = scenario.operation
+    v = op.speed_kmh / 3.6
+    dist = tuple(float(p.distance_m) for p in op.train)
+    d_max = max(dist)
+    start, end = analysis_section_m(model, scenario)
+    spans = line_spans(model)
+    span_max = max(b - a for a, b, _ in spans)
+    cws = [w for w in model.wires if w.role == "contact"]
+    x_min = min(float(w.x_m[0]) for w in cws)
+    x_max = max(float(w.x_m[-1]) for w in cws)
+    if op.start_chainage_m is not None:
+        lead0 = float(op.start_chainage_m)
+    else:
+        first = min((s for s in spans if s[0] <= x_min + 1e-6), key=lambda s: s[0])
+        lead0 = 0.5 * (first[0] + first[1]) + d_max
+    run_in = tuple(start - (lead0 - d) for d in dist)
+    if lead0 - d_max < x_min:
+        raise ModelError(
+            f"operation: the rearmost pantograph would start at {lead0 - d_max:.1f} m, before "
+            f"the line begins ({x_min:.1f} m); move operation.start_chainage_m"
+        )
+    if op.start_chainage_m is None and min(run_in) < MIN_RUN_IN_SPANS * span_max:
+        raise ModelError(
+            f"the line is too short: the leading pantograph runs only {min(run_in):.0f} m "
+            f"before the analysis section, {MIN_RUN_IN_SPANS:g} spans "
+            f"({MIN_RUN_IN_SPANS * span_max:.0f} m) are needed; add spans before the section"
+        )
+    if min(run_in) <= 0.0:
+        raise ModelError("operation.start_chainage_m puts a pantograph inside the analysis section")
+    duration = (end - (lead0 - d_max)) / v + TAIL_S
+    lead_end = lead0 + v * duration
+    clearance = x_max - lead_end
+    if clearance < END_CLEARANCE_SPANS * span_max:
+        raise ModelError(
+            f"the line is too short: when the last pantograph leaves the analysis section the "
+            f"leading one is {clearance:.0f} m from the end of the line, at least "
+            f"{END_CLEARANCE_SPANS * span_max:.0f} m are needed; add spans after the section"
+        )
+    advisories = []
+    if min(run_in) < ADVISORY_RUN_IN_SPANS * span_max:
+        advisories.append(
+            f"short run-in: the leading pantograph runs {min(run_in):.0f} m "
+            f"({min(run_in) / span_max:.1f} spans of {span_max:g} m) before the analysis "
+            f"section; clause 8 asks for a section free of start-up transients (measured on "
+            f"the Annex A stitched line: +4 % sigma at 4.5 spans, within 1 % from 11.5; "
+            f"docs/validation.md 2.3). Check with a longer run-in (more spans before the "
+            f"section or an earlier operation.start_chainage_m)"
+        )
+    s = dynamic_settings(scenario) if settings is None else settings
+    advisories += discretisation_advisories(
+        v, s.time_step_s, longest_contact_element_m(model), s.hht_alpha
+    )
+    advisories += plan_advisories(model, scenario)
+    return RunPlan(
+        speed_m_s=v,
+        distances_m=dist,
+        leading_x0_m=lead0,
+        duration_s=duration,
+        section_m=(start, end),
+        run_in_m=run_in,
+        end_clearance_m=clearance,
+        advisories=tuple(advisories),
+    )
+
+
+def target_mean_forces_N(scenario: Scenario) -> list[float]:
+    """Mean contact force of each pantograph (Table 3; or static + aerodynamic law) [N]."""
+    v = scenario.operation.speed_kmh
+    out = []
+    for p in scenario.operation.train:
+        f = p.force
+        if f.kind == "mean":
+            out.append(float(f.mean_contact_force_N))
+        else:
+            out.append(float(f.static_force_N + f.coefficient_N_h2_km2 * v**2))
+    return out
+
+
+def pantograph_inputs(
+    scenario: Scenario, plan: RunPlan, forces_N: list[float] | None = None
+) -> list[PantographInput]:
+    """The train as the solver sees it: chain matrices, static head force, start chainage.
+
+    The uplift is :func:`~ocl_sim.model.pantograph.uplift_force_for_mean` of the target force
+    (roof spring neutral at the working position, weights part of the static force); at
+    standstill the head carries exactly that force. Bump stops and friction elements of the
+    chain go with it (:mod:`ocl_sim.solve.chain`).
+    """
+    forces = target_mean_forces_N(scenario) if forces_N is None else forces_N
+    out = []
+    for tp, f, x0 in zip(scenario.operation.train, forces, plan.x0_m, strict=True):
+        spec = scenario.pantographs[tp.pantograph]
+        chain = pantograph_chain(spec)
+        M, C, K = pantograph_matrices(spec)
+        out.append(
+            PantographInput(
+                tp.pantograph,
+                M,
+                C,
+                K,
+                uplift_force_for_mean(spec, f),
+                x0,
+                bump_stops=chain.bump_stops,
+                friction_N=chain.friction_N if chain.has_friction else None,
+            )
+        )
+    return out
+
+
+def dynamic_settings(scenario: Scenario, **overrides: Any) -> DynamicSettings:
+    """Solver settings of the scenario (``overrides`` for sensitivity studies)."""
+    s = scenario.solver
+    kw = dict(
+        time_step_s=s.time_step_s,
+        contact_stiffness_N_m=s.contact_stiffness_N_m,
+        rayleigh_alpha_per_s=s.damping.alpha_per_s,
+        rayleigh_beta_s=s.damping.beta_s,
+        hht_alpha=s.hht_alpha if s.integrator == "hht" else 0.0,
+        rayleigh_on=s.rayleigh_on,
+    )
+    kw.update(overrides)
+    return DynamicSettings(**kw)

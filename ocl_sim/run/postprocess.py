@@ -1,0 +1,148 @@
+"""Clause-9 post-processing: the results of each pantograph over the analysis section.
+
+:func:`postprocess` turns the solver's :class:`~ocl_sim.results.timeseries.TimeSeries` into the
+``pantographs`` entries of ``summary.json`` (docs/results.md): filtered statistics, band σ,
+contact loss, contact-point range and uplift at the supports. The numerics live in
+:mod:`ocl_sim.post`; this module only cuts the records to the section and names the values.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ocl_sim.errors import SolverError
+from ocl_sim.model.model import Model
+from ocl_sim.post.bands import band_std
+from ocl_sim.post.filters import butterworth_lowpass
+from ocl_sim.post.statistics import contact_force_statistics
+from ocl_sim.post.uplift import (
+    contact_point_ranges_m,
+    longest_plain_span,
+    max_uplift_at_supports,
+    passage_times_s,
+)
+from ocl_sim.results.timeseries import TimeSeries
+from ocl_sim.run.geometry import label_of, line_spans, support_labels
+from ocl_sim.run.plan import RunPlan
+from ocl_sim.spec.scenario import Scenario
+
+__all__ = ["STANDARD_BANDS_HZ", "postprocess"]
+
+#: The standard bands of 9.2 written into summary.json.
+STANDARD_BANDS_HZ = {"std_0_5_N": (0.0, 5.0), "std_5_20_N": (5.0, 20.0), "std_0_20_N": (0.0, 20.0)}
+
+
+def _section_mask(x: np.ndarray, section: tuple[float, float]) -> np.ndarray:
+    return (x >= section[0] - 1e-9) & (x <= section[1] + 1e-9)
+
+
+def _span_table(model: Model, section: tuple[float, float]):
+    spans = [
+        s for s in line_spans(model) if s[0] >= section[0] - 1e-6 and s[1] <= section[1] + 1e-6
+    ]
+    a = np.array([s[0] for s in spans])
+    b = np.array([s[1] for s in spans])
+    overlap = np.zeros(a.size, dtype=bool)
+    allspans = line_spans(model)
+    for i, (sa, sb, itl) in enumerate(spans):
+        overlap[i] = any(t != itl and min(sb, ob) - max(sa, oa) > 1e-6 for oa, ob, t in allspans)
+    return a, b, overlap
+
+
+def postprocess(
+    series: TimeSeries, scenario: Scenario, model: Model, plan: RunPlan
+) -> list[dict[str, Any]]:
+    """Clause-9 results of each pantograph over the analysis section (9.2–9.4, 10.2, 11.4).
+
+    * Time-domain values (mean, σ, max, min, statistics) from the contact force low-pass
+      filtered by ``analysis.filter`` over the whole record, then cut to the section.
+    * Band σ (0–5, 5–20, 0–20 Hz) by FFT of the unfiltered force over the section (11.4).
+    * Contact loss from the 0–20 Hz force (9.1, the checked value); the share of the raw force
+      beside it, informative (it depends on the contact stiffness, docs/validation.md 2.2a).
+    * Contact-point height and support displacements filtered like the force (9.1); range of
+      the contact point over the longest span of the section, overlaps excluded (10.2);
+      maximum uplift at each support of the section attributed to each pantograph
+      (:func:`ocl_sim.post.uplift.max_uplift_at_supports`). Where several spans share the
+      maximum length (a uniform line) the largest of their ranges is taken, so that the result
+      does not depend on which of identical spans comes first.
+    """
+    flt = scenario.analysis.filter
+    dt = series.dt_s
+
+    def lowpass(x: np.ndarray) -> np.ndarray:
+        return butterworth_lowpass(x, dt, flt.order, flt.cutoff_Hz, zero_phase=flt.zero_phase)
+
+    section = plan.section_m
+    a, b, overlap = _span_table(model, section)
+    span_i = longest_plain_span(a, b, overlap) if a.size else None
+    sup_in = _section_mask(series.support_x_m, section)
+    names = [n for n, keep in zip(series.support_names, sup_in, strict=True) if keep]
+    sup_x = series.support_x_m[sup_in]
+    sup_w = lowpass(series.support_displacement_m[sup_in]) if sup_in.any() else None
+    uplift = None
+    if sup_w is not None:
+        passage = passage_times_s(
+            sup_x, plan.distances_m, plan.speed_m_s, leading_x0_m=plan.leading_x0_m
+        )
+        uplift = max_uplift_at_supports(series.time_s, sup_w, passage)
+    labels = support_labels(scenario)
+    bands = scenario.analysis.bands
+    out = []
+    for p in range(series.n_pantographs):
+        F = series.contact_force_N[p]
+        sel = _section_mask(series.contact_x_m[p], section)
+        if sel.sum() < 16:
+            raise SolverError(f"pantograph {p + 1} has almost no samples in the analysis section")
+        Ff = lowpass(F)
+        st = contact_force_statistics(Ff[sel], dt, raw_force_N=F[sel])
+        std = band_std(F[sel], dt, list(STANDARD_BANDS_HZ.values()))
+        extra = band_std(F[sel], dt, [(bd.low_Hz, bd.high_Hz) for bd in bands])
+        h = lowpass(series.contact_point_height_m[p])
+        cp_range, per_span = np.nan, np.zeros(0)
+        if span_i is not None:
+            per_span = contact_point_ranges_m(series.contact_x_m[p][sel], h[sel], a, b)
+            longest = (~overlap) & (b - a >= (b[span_i] - a[span_i]) * (1.0 - 1e-9))
+            cp_range = float(np.nanmax(per_span[longest]))
+        ups = []
+        if uplift is not None:
+            ups = [
+                {"support": n, "x_m": float(x), "uplift_mm": 1e3 * float(u)}
+                | ({"label": lab} if (lab := label_of(n, labels)) else {})
+                for n, x, u in zip(names, sup_x, uplift.max_uplift_m[p], strict=True)
+            ]
+        finite = [u["uplift_mm"] for u in ups if np.isfinite(u["uplift_mm"])]
+        out.append(
+            {
+                "index": p + 1,
+                "name": series.pantograph_names[p],
+                "mean_N": st.mean_N,
+                "std_N": st.std_N,
+                **{k: float(s) for k, s in zip(STANDARD_BANDS_HZ, std, strict=True)},
+                "max_N": st.max_N,
+                "min_N": st.min_N,
+                "stat_max_N": st.statistical_max_N,
+                "stat_min_N": st.statistical_min_N,
+                "skewness": st.skewness,
+                "excess_kurtosis": st.excess_kurtosis,
+                "contact_loss_pct": st.contact_loss_percent,
+                "contact_loss_unfiltered_pct": st.contact_loss_unfiltered_percent,
+                "contact_point_range_mm": 1e3 * cp_range,
+                "max_uplift_support_mm": max(finite) if finite else float("nan"),
+                "contact_point_range_per_span_mm": (1e3 * per_span).tolist(),
+                "uplift_at_supports": ups,
+                "bands": [
+                    {"low_Hz": bd.low_Hz, "high_Hz": bd.high_Hz, "std_N": float(s)}
+                    for bd, s in zip(bands, extra, strict=True)
+                ],
+                "histogram": {
+                    "edges_N": st.histogram_edges_N.tolist(),
+                    "counts": st.histogram_counts.tolist(),
+                },
+                "n_samples": st.n_samples,
+                "mean_lowest_stage_mm": 1e3
+                * float(series.pantograph_displacement_m[p][-1][sel].mean()),
+            }
+        )
+    return out

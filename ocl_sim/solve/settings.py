@@ -1,0 +1,140 @@
+"""What the dynamic solve is given: its numerical settings, the pantographs, the HHT-α scheme.
+
+:class:`DynamicSettings` is the ``solver`` of the scenario as the time integration needs it,
+:class:`PantographInput` one pantograph of the train, and :class:`HHTCoefficients` the constant
+coefficients of the HHT-α / Newmark scheme that follow from the step and ``α``
+(:mod:`ocl_sim.solve.dynamic` describes the formulation).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["RAYLEIGH_ON", "DynamicSettings", "HHTCoefficients", "PantographInput"]
+
+#: Which stiffness the β-term of the Rayleigh damping multiplies.
+RAYLEIGH_ON = ("wires", "wires_and_droppers", "line")
+
+
+@dataclass(frozen=True)
+class DynamicSettings:
+    """Numerical settings of the dynamic solve (``solver`` of the scenario).
+
+    Attributes
+    ----------
+    time_step_s
+        Fixed time step [s].
+    contact_stiffness_N_m
+        Penalty stiffness of the contact [N/m].
+    rayleigh_alpha_per_s, rayleigh_beta_s
+        ``α`` [1/s] and ``β`` [s] of ``C = αM + βK`` (A.2.1).
+    hht_alpha
+        HHT-α parameter in ``[−1/3, 0]``; 0 is Newmark average acceleration.
+    rayleigh_on
+        ``"wires"`` (A.2.1, default) or ``"wires_and_droppers"``.
+    """
+
+    time_step_s: float
+    contact_stiffness_N_m: float
+    rayleigh_alpha_per_s: float
+    rayleigh_beta_s: float
+    hht_alpha: float = 0.0
+    rayleigh_on: str = "wires"
+
+    def __post_init__(self) -> None:
+        if not -1.0 / 3.0 <= self.hht_alpha <= 0.0:
+            raise ValueError("hht_alpha must lie in [-1/3, 0]")
+        if self.rayleigh_on not in RAYLEIGH_ON:
+            raise ValueError(f"rayleigh_on must be one of {RAYLEIGH_ON}")
+        if not self.time_step_s > 0.0:
+            raise ValueError("time_step_s must be positive")
+
+
+@dataclass(frozen=True, eq=False)
+class PantographInput:
+    """One pantograph of the train, as the solver sees it.
+
+    Attributes
+    ----------
+    name
+        Label (e.g. the pantograph model's name).
+    M, C, K
+        Chain matrices, DOF 0 the head (:func:`ocl_sim.model.pantograph.pantograph_matrices`).
+    static_force_N
+        Contact force at standstill = uplift at the working height [N].
+    x0_m
+        Chainage of the contact point at ``t = 0`` [m].
+    bump_stops
+        One-sided stops of the chain's connections (:class:`ocl_sim.model.pantograph.BumpStop`).
+    friction_N
+        Friction saturation force of each connection [N] (0: none), or ``None``.
+    """
+
+    name: str
+    M: NDArray[np.float64]
+    C: NDArray[np.float64]
+    K: NDArray[np.float64]
+    static_force_N: float
+    x0_m: float
+    bump_stops: tuple = ()
+    friction_N: NDArray[np.float64] | None = None
+
+    @property
+    def n_dof(self) -> int:
+        """Number of stages."""
+        return int(np.asarray(self.M).shape[0])
+
+
+@dataclass(frozen=True)
+class HHTCoefficients:
+    """Constant coefficients of HHT-α with step ``dt`` (``β = (1 − α)²/4``, ``γ = 1/2 − α``).
+
+    ``a₁ = c0 (u₁ − u₀) − c1 v₀ − c2 a₀`` and ``v₁ = d0 (u₁ − u₀) + d1 v₀ + d2 a₀``; the new
+    step's forces weigh ``w = 1 + α``.
+    """
+
+    dt: float
+    alpha: float
+    beta: float
+    gamma: float
+
+    @classmethod
+    def hht(cls, dt: float, alpha: float) -> HHTCoefficients:
+        """The coefficients of HHT-α (``α = 0``: Newmark's average acceleration)."""
+        return cls(dt=dt, alpha=alpha, beta=0.25 * (1.0 - alpha) ** 2, gamma=0.5 - alpha)
+
+    @property
+    def w(self) -> float:
+        """Weight ``1 + α`` of the end-of-step forces."""
+        return 1.0 + self.alpha
+
+    @property
+    def c0(self) -> float:
+        return 1.0 / (self.beta * self.dt**2)
+
+    @property
+    def c1(self) -> float:
+        return 1.0 / (self.beta * self.dt)
+
+    @property
+    def c2(self) -> float:
+        return 0.5 / self.beta - 1.0
+
+    @property
+    def d0(self) -> float:
+        return self.gamma / (self.beta * self.dt)
+
+    @property
+    def d1(self) -> float:
+        return 1.0 - self.gamma / self.beta
+
+    @property
+    def d2(self) -> float:
+        return self.dt * (1.0 - 0.5 * self.gamma / self.beta)
+
+    def effective(self, M, C, K):
+        """Effective matrix ``c0 M + w d0 C + w K``."""
+        return self.c0 * M + self.w * self.d0 * C + self.w * K
