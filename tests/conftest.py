@@ -52,6 +52,19 @@ def short_scenario_factory():
     return short_scenario_text
 
 
+def pytest_collection_modifyitems(config, items):
+    """Markers by folder: ``unit`` for ``tests/unit/``, ``integration`` for ``tests/integration/``.
+
+    ``pytest -m unit`` runs the fast, isolated tests of one function or module;
+    ``pytest -m integration`` those that drive the command line or a whole run. ``slow`` stays a
+    per-test marker: it says what a test costs, not what it tests.
+    """
+    for item in items:
+        parts = Path(str(item.fspath)).resolve().relative_to(ROOT / "tests").parts
+        if parts[0] in ("unit", "integration"):
+            item.add_marker(getattr(pytest.mark, parts[0]))
+
+
 @pytest.hookimpl(hookwrapper=True)
 def pytest_runtest_makereport(item, call):
     """Under CI (``CI`` set, as `.ci/run` does) a skipped test is a failure.

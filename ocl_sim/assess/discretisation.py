@@ -52,7 +52,7 @@ def period_error_coefficient(hht_alpha: float = 0.0) -> float:
     * ``α ∈ [−1/3, 0]``: the leading term of the period error from the phase of the
       amplification matrix's complex eigenvalues, ``c = 1/12 − α/4 − 3α²/8`` (1/8 at
       ``α = −1/3``). This quadratic was read off the eigenvalues computed at small ``Ω``, not
-      taken from a reference: ``tests/unit/solve/test_discretisation_advisory.py`` checks it
+      taken from a reference: ``tests/unit/assess/test_discretisation_advisory.py`` checks it
       against them to 0.1 % at six values of ``α`` (at ``α = 0`` it is the exact 1/12).
 
     Parameters

@@ -144,7 +144,7 @@ def test_validated_folder_of_runs_and_certificate(tmp_path, monkeypatch):
         n.startswith("annexB1: not validated: ") and "not a run folder" in n for n in notes
     )
 
-    # what follows the verification (tested in tests/unit/test_results_integrity.py): the
+    # what follows the verification (tested in tests/unit/run/test_results_integrity.py): the
     # verdict, the target and the scenario of a verified folder
     def verified(folder, series=True):
         summary = json.loads((Path(folder) / "summary.json").read_text(encoding="utf-8"))

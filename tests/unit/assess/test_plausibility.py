@@ -29,7 +29,7 @@ from ocl_sim.run.summary import build_summary
 from ocl_sim.spec.rules import scenario_problems
 
 SHIPPED = sorted(p.stem for p in scenarios_dir().glob("*.yaml"))
-REFERENCE = Path(__file__).resolve().parents[1] / "reference" / "validation.json"
+REFERENCE = Path(__file__).resolve().parents[2] / "reference" / "validation.json"
 LOCATED = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<col>\d+): (?P<path>[^:]+): (?P<msg>.+)$")
 GIB = 2**30
 
