@@ -1,14 +1,12 @@
-"""Shared fixtures: the checkout's folders and a helper to copy scenarios into tmp_path."""
+"""Shared fixtures (what they build lives in tests/builders.py), markers by folder, and no
+passing by skipping under CI."""
 
 import os
 import shutil
 from pathlib import Path
 
 import pytest
-
-ROOT = Path(__file__).resolve().parents[1]
-SCENARIOS = ROOT / "scenarios"
-COMPONENTS = SCENARIOS / "components"
+from builders import ROOT, SCENARIOS, short_scenario_text
 
 
 @pytest.fixture
@@ -23,32 +21,9 @@ def scenario_copy(tmp_path: Path):
     return _copy
 
 
-def short_scenario_text(name: str = "short_id1", static: bool = True) -> str:
-    """A copy of annexA_id1 that runs in seconds (checks against Table A.6 still made)."""
-    static_line = "  static: {table: A.2}\n" if static else ""
-    return f"""name: {name}
-description: Short copy of annexA_id1 for the report tests.
-catenary:
-  include: {COMPONENTS / "catenaries" / "annexA_ac_simple.yaml"}
-  uniform: {{n_spans: 10}}
-pantographs:
-  AC: {{include: {COMPONENTS / "pantographs" / "annexA_ac.yaml"}}}
-operation:
-  speed_kmh: 275
-  train:
-    - {{pantograph: AC, distance_m: 0, force: {{kind: mean, mean_contact_force_N: 143}}}}
-solver: {{include: {COMPONENTS / "solver" / "default.yaml"}}}
-analysis:
-  section: {{kind: middle_spans, n_spans: 2}}
-  filter: {{kind: butterworth, order: 6, cutoff_Hz: 20, zero_phase: true}}
-validation:
-{static_line}  dynamic: {{kind: reference_model, combination_id: 1}}
-"""
-
-
 @pytest.fixture(scope="session")
 def short_scenario_factory():
-    """``short_scenario_text`` as a fixture (name, static) -> YAML text."""
+    """:func:`builders.short_scenario_text` as a fixture: (name, static) -> YAML text."""
     return short_scenario_text
 
 

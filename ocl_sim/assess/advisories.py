@@ -1,4 +1,4 @@
-"""Plausibility advisories of a run: cases that run but whose results are doubtful (issue 13).
+"""Plausibility advisories of a run: cases that run but whose results are doubtful.
 
 :func:`plan_advisories` is added by the run's plan (``RunPlan.advisories``), hence the ``note:``
 lines of ``ocl run``, ``summary.json`` ``run.advisories`` and the report: v/c above 0.7
@@ -19,7 +19,7 @@ from ocl_sim.assess.quantities import (
     span_lengths_m,
     speed_m_s,
     system_heights_m,
-    target_forces_N,
+    target_mean_forces_N,
 )
 from ocl_sim.model.characteristics import (
     KMH_TO_M_S,
@@ -112,7 +112,7 @@ def uplift_advisories(sc: Scenario) -> tuple[str, ...]:
     heights = system_heights_m(sc)
     h = min(heights) if heights else math.inf
     out = []
-    for i, f in enumerate(target_forces_N(sc)):
+    for i, f in enumerate(target_mean_forces_N(sc)):
         u = estimated_uplift_m(sc, f)
         if f > 0.0 and u > h:
             out.append(

@@ -19,6 +19,7 @@ from typing import Any
 
 import numpy as np
 
+from ocl_sim.results.contract import Check
 from ocl_sim.spec.scenario import Scenario
 from ocl_sim.standards.dynamic_tables import (
     dynamic_accuracy,
@@ -112,12 +113,12 @@ def with_strict(check: dict[str, Any]) -> dict[str, Any]:
     return {**check, **{k: check.get(k, v) for k, v in extra.items()}}
 
 
-def shown_decimals(check: dict[str, Any]) -> int:
-    """Decimals to print ``shown`` with: the range's (Tables A.6–A.8), else 2."""
-    if check.get("quantity") != "contact_loss_pct" and "Table A." in str(check.get("clause", "")):
-        lo, hi = check.get("lower"), check.get("upper")
+def shown_decimals(check: Check) -> int:
+    """Decimals to print ``check.shown`` with: the range's (Tables A.6–A.8), else 2."""
+    lo, hi = check.lower, check.upper
+    if check.quantity != "contact_loss_pct" and "Table A." in check.clause:
         if lo is not None and hi is not None:
-            return _printed_decimals(float(lo), float(hi))
+            return _printed_decimals(lo, hi)
     return 2
 
 

@@ -1,4 +1,4 @@
-"""Memory of a run, estimated from the scenario before anything is built (issue 13).
+"""Memory of a run, estimated from the scenario before anything is built.
 
 :func:`memory_estimate` (a lower bound of what a run needs) against
 :func:`machine_memory_bytes`: :func:`memory_problems` refuses a model that cannot fit, one of the
@@ -14,6 +14,7 @@ import os
 from dataclasses import dataclass
 
 from ocl_sim.assess.quantities import contact_wave_speed_m_s, span_lengths_m, speed_m_s
+from ocl_sim.post.filters import TAIL_S
 from ocl_sim.solve.banded import WINDOW_TOLERANCE
 from ocl_sim.spec.locations import Loc
 from ocl_sim.spec.rules import Problem, line_extent_m
@@ -49,8 +50,6 @@ _BANDWIDTH_PER_WIRE = 4
 #: the boundary-layer nodes either side (:func:`ocl_sim.model.mesh.node_chainages`; 2.4 measured
 #: on the Annex A lines at 0.5 m).
 _NODES_PER_KEY = 2
-#: Simulated time after the rearmost pantograph left the section (``ocl_sim.run.plan.TAIL_S``) [s].
-_TAIL_S = 0.25
 _BYTES_PER_GIB = 2.0**30
 
 
@@ -213,7 +212,7 @@ def memory_estimate(sc: Scenario) -> MemoryEstimate:
         rear0 = float(sc.operation.start_chainage_m) - max(dist)
     else:
         rear0 = lo + 0.5 * _first_span_m(sc, lo)
-    duration = max(end - rear0, 0.0) / v + _TAIL_S
+    duration = max(end - rear0, 0.0) / v + TAIL_S
     n_steps = int(math.ceil(duration / float(s.time_step_s)))
     n_p = len(dist)
     n_q = n_p * n_cw

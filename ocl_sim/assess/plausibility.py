@@ -1,4 +1,4 @@
-"""Physical plausibility of a scenario before it runs: the errors (issue 13).
+"""Physical plausibility of a scenario before it runs: the errors.
 
 The plausibility rules come in three kinds, each derived from the physics of the model or from
 the standard (IEC 63453 / EN 50318:2018, cited by clause), none from a measured result:
@@ -31,7 +31,7 @@ from ocl_sim.assess.quantities import (
     contact_wave_speed_m_s,
     holding_points_spacing_m,
     speed_m_s,
-    target_forces_N,
+    target_mean_forces_N,
 )
 from ocl_sim.assess.result_sanity import result_sanity_reasons  # noqa: F401 (transition)
 from ocl_sim.model.characteristics import KMH_TO_M_S, RECOMMENDED_SPEED_FRACTION
@@ -208,7 +208,7 @@ def contact_force_problems(sc: Scenario) -> list[Problem]:
     cw = sc.catenary.wires.contact
     limit = 2.0 * cw.count * cw.tension_N * MAX_WIRE_SLOPE
     out: list[Problem] = []
-    for i, (p, f) in enumerate(zip(sc.operation.train, target_forces_N(sc), strict=True)):
+    for i, (p, f) in enumerate(zip(sc.operation.train, target_mean_forces_N(sc), strict=True)):
         loc: Loc = ("operation", "train", i, "force")
         if p.force.kind == "mean":
             loc = (*loc, "mean_contact_force_N")

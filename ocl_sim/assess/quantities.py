@@ -20,7 +20,7 @@ __all__ = [
     "span_lengths_m",
     "speed_m_s",
     "system_heights_m",
-    "target_forces_N",
+    "target_mean_forces_N",
 ]
 
 
@@ -38,20 +38,21 @@ def contact_wave_speed_m_s(sc: Scenario) -> float:
     return wave_speed_m_s(cw.tension_N, cw.mass_per_length_kg_m)
 
 
-def target_forces_N(sc: Scenario) -> list[float]:
+def target_mean_forces_N(sc: Scenario) -> list[float]:
     """Mean contact force of each pantograph at the scenario speed [N] (Table 3 or the law).
 
-    As :func:`ocl_sim.run.plan.target_mean_forces_N`: the given mean, or
-    ``static_force_N + coefficient_N_h2_km2 · v²`` (v in km/h).
+    The given ``mean_contact_force_N``, or ``static_force_N + coefficient_N_h2_km2 · v²`` (v in
+    km/h). The one definition: the run's target (:mod:`ocl_sim.run.plan`,
+    :mod:`ocl_sim.run.mean_force`) and the plausibility rules use it alike.
     """
-    v = float(sc.operation.speed_kmh)
+    v = sc.operation.speed_kmh
     out = []
     for p in sc.operation.train:
         f = p.force
         if f.kind == "mean":
             out.append(float(f.mean_contact_force_N))
         else:
-            out.append(float(f.static_force_N + f.coefficient_N_h2_km2 * v * v))
+            out.append(float(f.static_force_N + f.coefficient_N_h2_km2 * v**2))
     return out
 
 

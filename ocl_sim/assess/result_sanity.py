@@ -1,4 +1,4 @@
-"""Result sanity after a run: results outside what the model can represent (issue 13).
+"""Result sanity after a run: results outside what the model can represent (docs/results.md).
 
 :func:`result_sanity_reasons` is used by the run's summary: a run with a reason — an uplift at a
 support larger than the system height there, contact lost for longer than the clause-9

@@ -13,7 +13,7 @@ import numpy as np
 from ocl_sim.errors import ModelError, SolverError
 from ocl_sim.model.compile import compile_model
 from ocl_sim.solve.equilibrium import solve_equilibrium
-from ocl_sim.solve.static import SpanPoint, span_statics
+from ocl_sim.solve.static import SpanPoint, SpanStatics, span_statics
 from ocl_sim.spec.scenario import Scenario
 from ocl_sim.standards.static_tables import (
     StaticPoint,
@@ -23,7 +23,7 @@ from ocl_sim.standards.static_tables import (
     static_tolerances,
 )
 
-__all__ = ["POSITION_MATCH_M", "run_static_check"]
+__all__ = ["POSITION_MATCH_M", "run_static_check", "statics_result"]
 
 #: A computed point and a reference point are the same point if this close [m] (the tables
 #: print positions to the millimetre).
@@ -45,15 +45,38 @@ def _checked_spans(scenario: Scenario, model) -> tuple[str, list[int]]:
     return tl.name, [tl.span_length_m.size // 2]
 
 
-def _point_dict(p: SpanPoint) -> dict:
+def statics_result(
+    scenario_name: str, force_N: float, tension_length: str, first_span: int, res: SpanStatics
+) -> dict:
+    """The JSON-able description of solved span statics, without checks.
+
+    ``scenario``, ``force_N``, ``span`` (``tension_length``, ``index`` from 1 of
+    ``first_span``, ``start_m``, ``length_m``), ``points`` and ``elasticity_curve`` as in
+    :func:`run_static_check`, which adds ``checks`` and ``verdict``; the report's elasticity
+    without a reference table shows the same fields.
+    """
     return {
-        "kind": p.kind,
-        "index": p.index,
-        "cw": p.cw,
-        "x_m": p.x_m,
-        "presag_mm": p.presag_mm,
-        "elasticity_mm_N": p.elasticity_mm_N,
-        "dropper_length_m": p.dropper_length_m,
+        "scenario": scenario_name,
+        "force_N": force_N,
+        "span": {
+            "tension_length": tension_length,
+            "index": first_span + 1,
+            "start_m": res.start_m,
+            "length_m": res.length_m,
+        },
+        "points": [
+            {
+                "kind": p.kind,
+                "index": p.index,
+                "cw": p.cw,
+                "x_m": p.x_m,
+                "presag_mm": p.presag_mm,
+                "elasticity_mm_N": p.elasticity_mm_N,
+                "dropper_length_m": p.dropper_length_m,
+            }
+            for p in res.points
+        ],
+        "elasticity_curve": [[float(x), float(e)] for x, e in res.curve],
     }
 
 
@@ -192,16 +215,7 @@ def run_static_check(scenario: Scenario) -> dict:
     forces = [p.force_N for p in res.points]
     force = ref.force_N if ref.force_N is not None else sum(forces) / len(forces)
     return {
-        "scenario": scenario.name,
-        "force_N": float(force),
-        "span": {
-            "tension_length": tl_name,
-            "index": spans[0] + 1,
-            "start_m": res.start_m,
-            "length_m": res.length_m,
-        },
-        "points": [_point_dict(p) for p in res.points],
-        "elasticity_curve": [[float(x), float(e)] for x, e in res.curve],
+        **statics_result(scenario.name, float(force), tl_name, spans[0], res),
         "checks": checks,
         "verdict": "pass" if all(c["passed"] for c in checks) else "fail",
     }

@@ -15,7 +15,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from ocl_sim.assess.checks import check_counts, shown_decimals, verdict, with_strict
+from ocl_sim.assess.checks import shown_decimals
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.batch.cases import check_distinct_names, describe_case, yaml_files
 from ocl_sim.batch.convergence import (
@@ -27,7 +27,9 @@ from ocl_sim.batch.executors import Outcome, clock, default_jobs
 from ocl_sim.batch.plan import add_problems, load_sweep, plan_sweep
 from ocl_sim.batch.sweep import run_batch, run_sweep
 from ocl_sim.errors import ScenarioError
+from ocl_sim.report.text import number_text
 from ocl_sim.results.atomic import check_output_folder
+from ocl_sim.results.contract import Check, Summary
 from ocl_sim.results.locks import clean_stale
 from ocl_sim.run.run import run_scenario
 from ocl_sim.spec.locations import display_path
@@ -37,13 +39,13 @@ __all__ = ["batch_command", "run_command", "sweep_command"]
 Echo = Callable[..., Any]
 
 
-def _failed_lines(checks: list[dict[str, Any]]) -> list[str]:
+def _failed_lines(checks: list[Check]) -> list[str]:
     """A ``FAIL`` line for each check that failed."""
     return [
-        f"  FAIL {c['quantity']} pantograph {c['pantograph']}: {c['value']:.2f} "
-        f"not in [{c['lower']:g}, {c['upper']:g}] ({c['clause']})"
+        f"  FAIL {c.quantity} pantograph {c.pantograph}: {number_text(c.value, '.2f')} "
+        f"not in [{number_text(c.lower, 'g')}, {number_text(c.upper, 'g')}] ({c.clause})"
         for c in checks
-        if not c["passed"]
+        if not c.passed
     ]
 
 
@@ -82,42 +84,38 @@ def run_command(
             echo(line)
         if convergence:
             conv = check_convergence(
-                item.scenario, result.summary["pantographs"], result.forces_N, progress=not quiet
+                item.scenario, result.summary.pantographs, result.forces_N, progress=not quiet
             )
             echo(convergence_table_text(conv), nl=False)
             echo(f"  wrote {write_convergence(conv, result.folder)}")
     return max(codes, default=0)
 
 
-def _run_lines(summary: dict[str, Any], folder: Path) -> list[str]:
+def _run_lines(summary: Summary, folder: Path) -> list[str]:
     """What ``ocl run`` prints of a finished run: verdict and counts, then a line for each
     failed check, each check passed only at the printed precision, advisory and reason the
     results are untrustworthy."""
-    checks = summary["checks"]
-    counts = check_counts(checks)
-    n, n_pass, n_strict = (
-        counts["checks_total"],
-        counts["checks_passed"],
-        counts["checks_passed_strict"],
-    )
+    s = summary
+    n, n_pass, n_strict = s.checks_total, s.checks_passed, s.checks_passed_strict
     both = (
         f"{n_pass}/{n} checks passed at printed precision, {n_strict}/{n} strictly; "
-        f"strict verdict: {verdict(checks, strict=True)}"
+        f"strict verdict: {s.verdict_strict}"
         if n_strict != n_pass
         else f"{n_pass}/{n} checks passed"
     )
-    lines = [f"{summary['scenario']}: {summary['verdict']} ({both})  -> {folder}"]
-    lines += _failed_lines(checks)
-    for c in map(with_strict, checks):
-        if c["passed"] and not c["passed_strict"]:
+    lines = [f"{s.scenario}: {s.verdict} ({both})  -> {folder}"]
+    lines += _failed_lines(s.checks)
+    for c in s.checks:
+        if c.passed and not c.passed_strict:
             lines.append(
-                f"  ROUNDED {c['quantity']} pantograph {c['pantograph']}: {c['value']:.2f} "
-                f"shows as {c['shown']:.{shown_decimals(c)}f}, within "
-                f"[{c['lower']:g}, {c['upper']:g}] only at the precision the table prints "
-                f"({c['clause']})"
+                f"  ROUNDED {c.quantity} pantograph {c.pantograph}: "
+                f"{number_text(c.value, '.2f')} shows as "
+                f"{number_text(c.shown, f'.{shown_decimals(c)}f')}, within "
+                f"[{number_text(c.lower, 'g')}, {number_text(c.upper, 'g')}] only at the "
+                f"precision the table prints ({c.clause})"
             )
-    lines += [f"  note: {note}" for note in summary["run"].get("advisories", [])]
-    lines += [f"  UNTRUSTWORTHY {why}" for why in summary.get("untrustworthy_reasons", [])]
+    lines += [f"  note: {note}" for note in s.run.advisories]
+    lines += [f"  UNTRUSTWORTHY {why}" for why in s.untrustworthy_reasons]
     return lines
 
 
@@ -156,19 +154,13 @@ def batch_command(
         if o.status == "error":
             echo(f"{o.id}: ERROR (exit {o.exit_code}) {o.error}")
         else:
-            checks = (o.summary or {"checks": []})["checks"]
-            n = check_counts(checks)
-            strict = n["checks_passed_strict"]
-            both = (
-                f" at printed precision, {strict}/{n['checks_total']} strictly"
-                if strict != n["checks_passed"]
-                else ""
+            s = o.summary
+            total, passed, strict = (
+                (s.checks_total, s.checks_passed, s.checks_passed_strict) if s else (0, 0, 0)
             )
-            echo(
-                f"{o.id}: {o.verdict} ({n['checks_passed']}/{n['checks_total']} "
-                f"checks passed{both})  -> {folder}"
-            )
-            for line in _failed_lines(checks):
+            both = f" at printed precision, {strict}/{total} strictly" if strict != passed else ""
+            echo(f"{o.id}: {o.verdict} ({passed}/{total} checks passed{both})  -> {folder}")
+            for line in _failed_lines(s.checks if s else []):
                 echo(line)
         if not quiet:
             el = time.perf_counter() - start

@@ -1,5 +1,5 @@
 """``ocl run --check-convergence``: the run again at half the time step and at half the element
-length, and the change of every clause-9 value (issue 12, item 4; docs/results.md).
+length, and the change of every clause-9 value (docs/results.md).
 
 The reruns start from the base run's uplift forces (after its mean-force correction, so the
 pantographs are loaded as in the base run; Table 3 compares at the same mean force) and make
@@ -19,6 +19,7 @@ from typing import Any
 from ocl_sim.errors import OclError
 from ocl_sim.report.text import TEXT_FIGURES
 from ocl_sim.results.atomic import write_text_atomic
+from ocl_sim.results.contract import PantographResult
 from ocl_sim.results.summary import json_text
 from ocl_sim.run.postprocess import postprocess
 from ocl_sim.run.prepare import prepare, simulate_scenario
@@ -35,8 +36,8 @@ __all__ = [
     "write_convergence",
 ]
 
-#: The clause-9 values compared (summary key, label): 9.2 (mean, σ, σ in the bands, extremes),
-#: 9.3 (contact-point range, uplift at the support), 9.4 (contact loss).
+#: The clause-9 values compared (``PantographResult`` field, label): 9.2 (mean, σ, σ in the
+#: bands, extremes), 9.3 (contact-point range, uplift at the support), 9.4 (contact loss).
 CONVERGENCE_KEYS: tuple[tuple[str, str], ...] = tuple(
     (key, dict(TEXT_FIGURES)[key])
     for key in (
@@ -68,14 +69,11 @@ def halved(scenario: Scenario, setting: str) -> Scenario:
     )
 
 
-def _number(x: Any) -> float:
-    try:
-        return float(x)
-    except (TypeError, ValueError):
-        return math.nan
+def _number(x: float | None) -> float:
+    return math.nan if x is None else float(x)
 
 
-def changes(base: list[dict[str, Any]], other: list[dict[str, Any]]) -> list[dict[str, Any]]:
+def changes(base: list[PantographResult], other: list[PantographResult]) -> list[dict[str, Any]]:
     """Change of every :data:`CONVERGENCE_KEYS` value of every pantograph, ``other − base``.
 
     Returns
@@ -83,19 +81,17 @@ def changes(base: list[dict[str, Any]], other: list[dict[str, Any]]) -> list[dic
     list of dict
         ``{"pantograph", "quantity", "base", "value", "change", "relative_change"}``;
         ``relative_change`` is ``change/|base|`` (NaN where ``base`` is 0, e.g. no contact
-        loss, or not finite). Keys that the base results lack are left out.
+        loss, or not finite: ``None`` in the results).
     """
     out = []
     for b, o in zip(base, other, strict=True):
         for key, _ in CONVERGENCE_KEYS:
-            if key not in b:
-                continue
-            vb, vo = _number(b[key]), _number(o.get(key))
+            vb, vo = _number(getattr(b, key)), _number(getattr(o, key))
             d = vo - vb
             rel = d / abs(vb) if math.isfinite(vb) and vb != 0.0 else math.nan
             out.append(
                 {
-                    "pantograph": int(b["index"]),
+                    "pantograph": b.index,
                     "quantity": key,
                     "base": vb,
                     "value": vo,
@@ -108,7 +104,7 @@ def changes(base: list[dict[str, Any]], other: list[dict[str, Any]]) -> list[dic
 
 def check_convergence(
     scenario: Scenario,
-    base_results: list[dict[str, Any]],
+    base_results: list[PantographResult],
     forces_N: list[float],
     progress: bool = False,
 ) -> dict[str, Any]:
@@ -119,9 +115,9 @@ def check_convergence(
     scenario
         The scenario of the base run.
     base_results
-        The base run's clause-9 results (``summary["pantographs"]``).
+        The base run's clause-9 results (``Summary.pantographs``).
     forces_N
-        The base run's uplift forces (``summary["run"]["uplift_force_N"]``).
+        The base run's uplift forces (``Summary.run.uplift_force_N``).
     progress
         Show a progress bar on stderr.
 
@@ -151,7 +147,8 @@ def check_convergence(
             entry["error"] = str(exc)
         else:
             entry["advisories"] = list(prep.plan.advisories)
-            entry["changes"] = changes(base_results, results)
+            reran = [PantographResult.model_validate(r) for r in results]
+            entry["changes"] = changes(base_results, reran)
         finally:
             bar.close()
         variants.append(entry)

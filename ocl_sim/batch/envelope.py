@@ -159,7 +159,7 @@ def _run_domain(folder: Path, notes: list[str]) -> dict[str, Any] | None:
     """The limits of one ``ocl run`` folder's line test where its results pass, else a note."""
     name = folder.name
     try:  # only a folder whose files belong together and are unchanged (manifest.json)
-        data = read_run_folder(folder, series=False).summary
+        summary = read_run_folder(folder, series=False).summary
     except OclError as exc:
         first = exc.messages[0] if getattr(exc, "messages", None) else str(exc)
         notes.append(f"{name}: not validated: {first}")
@@ -172,18 +172,15 @@ def _run_domain(folder: Path, notes: list[str]) -> dict[str, Any] | None:
     if sc.validation.dynamic.kind != "line_test":
         notes.append(f"{name}: not a line test (10.2), not a validated case")
         return None
-    if "input_sha256" in data and data["input_sha256"] != input_sha256(sc):
+    if summary.input_sha256 != input_sha256(sc):
         notes.append(
             f"{name}: not validated: scenario.resolved.yaml is not the one summary.json "
             "was computed from"
         )
         return None
-    checks = data.get("checks") or []
-    if data.get("verdict") != "pass":
+    if summary.verdict != "pass":
         notes.append(
-            _not_validated(
-                name, data.get("verdict"), len(checks), sum(1 for c in checks if c.get("passed"))
-            )
+            _not_validated(name, summary.verdict, summary.checks_total, summary.checks_passed)
         )
         return None
     return domain_from_facts(scenario_facts(sc), name)

@@ -10,7 +10,6 @@ process writes them (atomically, like a run). See docs/sweeps.md.
 from __future__ import annotations
 
 import concurrent.futures as cf
-import json
 import multiprocessing
 import os
 import sys
@@ -19,14 +18,13 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
 
 from ocl_sim import __version__
 from ocl_sim.batch.cases import Case, cache_key
 from ocl_sim.batch.workers import die_with_parent
 from ocl_sim.errors import OclError, ScenarioError
 from ocl_sim.results.atomic import atomic_folder
-from ocl_sim.results.summary import json_text
+from ocl_sim.results.contract import Summary
 from ocl_sim.run.folder import read_run_folder
 from ocl_sim.run.run import run_scenario
 from ocl_sim.spec.files import LoadedScenario
@@ -85,14 +83,10 @@ class Outcome:
     worker_version: str = __version__
     files: dict[str, bytes] | None = None
     """The results files, when a worker without access to the output folder sent them."""
-    summary: dict[str, Any] | None = None
-    """The case's ``summary.json`` as plain data: of a case run now, what the run computed
-    (sent back by its worker); of a cached case, read from its folder (``None`` for an error)."""
-
-
-def _as_written(summary: dict[str, Any]) -> dict[str, Any]:
-    """``summary`` as ``summary.json`` holds it: plain JSON values, NaN as ``None``."""
-    return json.loads(json_text(summary, indent=None))
+    summary: Summary | None = None
+    """The case's ``summary.json``: of a case run now, what the run computed (sent back by its
+    worker, pickled like the rest of the outcome); of a cached case, read from its folder
+    (``None`` for an error)."""
 
 
 def run_case(case: Case, out_dir: str | None) -> Outcome:
@@ -118,11 +112,11 @@ def run_case(case: Case, out_dir: str | None) -> Outcome:
         case.id,
         "ok",
         result.exit_code,
-        result.summary["verdict"],
+        result.summary.verdict,
         None,
         time.perf_counter() - t0,
         files=files,
-        summary=_as_written(result.summary),
+        summary=result.summary,
     )
 
 
@@ -141,7 +135,7 @@ def complete_result(folder: Path, key: str) -> bool:
         resolved = (folder / "scenario.resolved.yaml").read_text(encoding="utf-8")
     except (OclError, OSError, ValueError):
         return False  # edited, of another run, or without manifest.json: run it again
-    return cache_key(resolved, str(run.summary.get("ocl_sim_version"))) == key
+    return cache_key(resolved, run.summary.ocl_sim_version) == key
 
 
 # -- executors --------------------------------------------------------------------------------

@@ -39,10 +39,10 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from ocl_sim.assess.checks import with_strict
 from ocl_sim.batch.reference_docs import docs_path, render_docs_section, replace_docs_section
 from ocl_sim.paths import checkout_root
 from ocl_sim.results.atomic import write_text_atomic
+from ocl_sim.results.contract import Summary
 
 __all__ = [
     "ABSOLUTE_TOLERANCE",
@@ -89,8 +89,10 @@ def reference_path() -> Path:
 
 # -- extraction ------------------------------------------------------------------------------
 def _dynamic_case(entry: dict[str, Any], folder: Path) -> dict[str, Any]:
-    s = json.loads((folder / "summary.json").read_text(encoding="utf-8"))
-    checks = [{k: with_strict(c).get(k) for k in _CHECK_KEYS} for c in s["checks"]]
+    # read through the contract (checked; derived keys filled), then plain data again: the
+    # pinned file format is JSON values, and model_dump(mode="json") gives the file's own
+    s = Summary.from_json_file(folder / "summary.json").model_dump(mode="json")
+    checks = [{k: c[k] for k in _CHECK_KEYS} for c in s["checks"]]
     pantographs = []
     for p in s["pantographs"]:
         fig: dict[str, Any] = {"index": p["index"], "name": p["name"]}

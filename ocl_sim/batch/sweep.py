@@ -119,7 +119,7 @@ def run_sweep(
     for case in sweep.cases:
         if complete_result(root / case.id, case.key):
             s = summary_of(root / case.id)
-            verdict = s.get("verdict") if s else None
+            verdict = s.verdict if s else None
             code = 3 if verdict == "untrustworthy" else 1 if verdict == "fail" else 0
             outcomes[case.id] = Outcome(case.id, "cached", code, verdict, summary=s)
         else:

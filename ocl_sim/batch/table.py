@@ -16,16 +16,19 @@ from typing import Any
 
 from ocl_sim.batch.executors import Outcome
 from ocl_sim.batch.plan import Sweep
+from ocl_sim.errors import OclError
+from ocl_sim.results.contract import Summary
 from ocl_sim.spec.sweep import METRICS
 
 __all__ = ["csv_text", "summary_of", "summary_rows"]
 
 
-def summary_of(folder: Path) -> dict | None:
-    """The ``summary.json`` of a results folder (``None`` where there is none readable)."""
+def summary_of(folder: Path) -> Summary | None:
+    """The ``summary.json`` of a results folder (``None`` where there is none readable, or it is
+    no :class:`~ocl_sim.results.contract.Summary`)."""
     try:
-        return json.loads((folder / "summary.json").read_text(encoding="utf-8"))
-    except (OSError, ValueError):
+        return Summary.from_json_file(folder / "summary.json")
+    except OclError:
         return None
 
 
@@ -54,14 +57,14 @@ def summary_rows(
         row.update({p: case.values[p] for p in sweep.fields})
         row["status"] = "error" if o.status == "error" else "ok"
         s = o.summary if o.status != "error" else None
-        row["verdict"] = s["verdict"] if s else ""
+        row["verdict"] = s.verdict if s else ""
         if s:
-            row["checks_passed"] = sum(1 for c in s["checks"] if c["passed"])
-            row["checks_total"] = len(s["checks"])
-            for p in s["pantographs"]:
-                for m in METRICS:
-                    row[f"p{p['index']}.{m}"] = p.get(m)
-            n_pant = max(n_pant, len(s["pantographs"]))
+            row["checks_passed"] = s.checks_passed
+            row["checks_total"] = s.checks_total
+            for p in s.pantographs:
+                for m in METRICS:  # fields of PantographResult
+                    row[f"p{p.index}.{m}"] = getattr(p, m)
+            n_pant = max(n_pant, len(s.pantographs))
         row["error"] = o.error or ""
         html = root / case.id / "report.html"
         row["_report"] = f"{case.id}/{'report.html' if html.is_file() else 'report.txt'}"

@@ -26,7 +26,7 @@ from ocl_sim.model.model import GRAVITY_M_S2, Model, dropper_stiffness
 
 __all__ = ["DEFAULT_MAX_ELEMENT_LENGTH_M", "build_model"]
 
-#: Default longest element [m]; design notes §4 recommend 0.25–0.5 m (see docs/static.md).
+#: Default longest element [m]; static results converge from 0.5 m down (docs/static.md §6).
 DEFAULT_MAX_ELEMENT_LENGTH_M = 0.25
 
 

@@ -34,12 +34,19 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import signal
 
 __all__ = [
+    "TAIL_S",
     "butterworth_gain",
     "butterworth_lowpass",
     "butterworth_sos",
     "design_cutoff_Hz",
     "filter_info",
 ]
+
+#: Simulated time after the rearmost pantograph leaves the analysis section [s], so that the end
+#: transient of the zero-phase filter (a few n/(2π f_c) = 0.05 s for n = 6, f_c = 20 Hz) stays
+#: outside the section. The run's duration adds it (:func:`ocl_sim.run.plan.plan_run`), and so
+#: does the memory estimate's step count (:func:`ocl_sim.assess.memory.memory_estimate`).
+TAIL_S = 0.25
 
 
 def _check(order: int, cutoff_Hz: float, dt_s: float) -> None:

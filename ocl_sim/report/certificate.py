@@ -9,7 +9,8 @@ entries the sections "process" (the steps of Figure 1, :func:`process_section`) 
 What the certificate says and why: ``docs/report.md``.
 
 The cases are run and the certificate is put together by :mod:`ocl_sim.batch.certify`; this
-module takes plain dicts and knows nothing of the batch stage above it.
+module takes a static result (plain dict) or a :class:`~ocl_sim.results.contract.Summary` and
+returns plain data (``certificate.json``); it knows nothing of the batch stage above it.
 """
 
 from __future__ import annotations
@@ -17,8 +18,10 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from ocl_sim.assess.checks import check_counts, shown_decimals, with_strict
+from ocl_sim.assess.checks import shown_decimals
 from ocl_sim.report.templating import environment
+from ocl_sim.report.text import number_text
+from ocl_sim.results.contract import Summary
 from ocl_sim.results.summary import json_text
 
 __all__ = [
@@ -63,58 +66,57 @@ def static_entry_fields(result: Mapping[str, Any], table: str) -> dict[str, Any]
     }
 
 
-def run_entry_fields(summary: Mapping[str, Any]) -> dict[str, Any]:
+def run_entry_fields(summary: Summary) -> dict[str, Any]:
     """The certificate fields of a run from its ``summary.json``.
 
     ``table`` (the clauses of its checks, ``None`` without checks), ``verdict``,
-    ``verdict_strict``, the counts of :func:`~ocl_sim.assess.checks.check_counts`,
+    ``verdict_strict``, the counts ``checks_total``, ``checks_passed``, ``checks_passed_strict``,
     ``passed_only_at_printed_precision`` and ``failed`` (one line per such check),
     ``key_figures`` (per pantograph), ``input_sha256`` and ``filter``.
     """
-    checks = [with_strict(c) for c in summary["checks"]]
+    checks = summary.checks
     return {
-        "table": ", ".join(sorted({c["clause"] for c in checks})) or None,
-        "verdict": summary["verdict"],
-        "verdict_strict": summary.get("verdict_strict"),
-        **check_counts(checks),
+        "table": ", ".join(sorted({c.clause for c in checks})) or None,
+        "verdict": summary.verdict,
+        "verdict_strict": summary.verdict_strict,
+        "checks_total": summary.checks_total,
+        "checks_passed": summary.checks_passed,
+        "checks_passed_strict": summary.checks_passed_strict,
         "passed_only_at_printed_precision": [
-            f"{c['quantity']} pantograph {c['pantograph']}: {c['value']:.2f} shows as "
-            f"{c['shown']:.{shown_decimals(c)}f}, in [{c['lower']:g}, {c['upper']:g}] "
-            "only at the printed precision"
+            f"{c.quantity} pantograph {c.pantograph}: {number_text(c.value, '.2f')} shows as "
+            f"{number_text(c.shown, f'.{shown_decimals(c)}f')}, in [{number_text(c.lower, 'g')}, "
+            f"{number_text(c.upper, 'g')}] only at the printed precision"
             for c in checks
-            if c["passed"] and not c["passed_strict"]
+            if c.passed and not c.passed_strict
         ],
         "failed": [
-            f"{c['quantity']} pantograph {c['pantograph']}: {c['value']:.2f} not in "
-            f"[{c['lower']:g}, {c['upper']:g}]"
+            f"{c.quantity} pantograph {c.pantograph}: {number_text(c.value, '.2f')} not in "
+            f"[{number_text(c.lower, 'g')}, {number_text(c.upper, 'g')}]"
             for c in checks
-            if not c["passed"]
+            if not c.passed
         ],
-        "key_figures": _key_figures_dynamic(summary),
-        "input_sha256": summary["input_sha256"],
-        "filter": summary["filter"],
+        "key_figures": [
+            {"pantograph": p.index} | {k: getattr(p, k) for k in KEY_FIGURES}
+            for p in summary.pantographs
+        ],
+        "input_sha256": summary.input_sha256,
+        "filter": summary.filter.model_dump(mode="json"),
     }
 
 
-def _key_figures_dynamic(summary: Mapping[str, Any]) -> list[dict[str, Any]]:
-    out = []
-    for p in summary["pantographs"]:
-        out.append(
-            {
-                "pantograph": p["index"],
-                "mean_N": p["mean_N"],
-                "std_N": p["std_N"],
-                "std_0_5_N": p["std_0_5_N"],
-                "std_5_20_N": p["std_5_20_N"],
-                "max_N": p["max_N"],
-                "min_N": p["min_N"],
-                "contact_loss_pct": p["contact_loss_pct"],
-                "contact_loss_unfiltered_pct": p.get("contact_loss_unfiltered_pct"),
-                "max_uplift_support_mm": p["max_uplift_support_mm"],
-                "contact_point_range_mm": p["contact_point_range_mm"],
-            }
-        )
-    return out
+#: The results of each pantograph in a run's ``key_figures`` (fields of ``PantographResult``).
+KEY_FIGURES = (
+    "mean_N",
+    "std_N",
+    "std_0_5_N",
+    "std_5_20_N",
+    "max_N",
+    "min_N",
+    "contact_loss_pct",
+    "contact_loss_unfiltered_pct",
+    "max_uplift_support_mm",
+    "contact_point_range_mm",
+)
 
 
 def _max_deviation(checks: Sequence[Mapping[str, Any]]) -> dict[str, float]:

@@ -15,6 +15,7 @@ import numpy as np
 from ocl_sim.post.bands import amplitude_spectrum
 from ocl_sim.post.filters import butterworth_lowpass
 from ocl_sim.report import plots
+from ocl_sim.results.contract import Summary
 
 __all__ = ["MAX_PLOT_POINTS", "decimate", "report_figures"]
 
@@ -45,7 +46,7 @@ def _section_mask(x: np.ndarray, section: tuple[float, float]) -> np.ndarray:
     return (x >= section[0] - 1e-9) & (x <= section[1] + 1e-9)
 
 
-def report_figures(summary: dict, series, scenario, static: dict | None) -> dict[str, str]:
+def report_figures(summary: Summary, series, scenario, static: dict | None) -> dict[str, str]:
     """The inline SVG plots of ``report.html``, by name (``contact_force``, ``histogram``,
     ``spectrum``, ``uplift``, ``contact_point_height`` and, with a static result,
     ``elasticity``).
@@ -53,7 +54,7 @@ def report_figures(summary: dict, series, scenario, static: dict | None) -> dict
     Parameters
     ----------
     summary
-        The run's ``summary.json`` content.
+        The run's ``summary.json``.
     series
         The run's :class:`~ocl_sim.results.timeseries.TimeSeries`.
     scenario
@@ -64,16 +65,13 @@ def report_figures(summary: dict, series, scenario, static: dict | None) -> dict
     """
     flt = scenario.analysis.filter
     dt_s = series.dt_s
-    section = tuple(summary["analysis_section_m"])
+    section = tuple(summary.analysis_section_m)
     supports_x = np.unique(np.round(np.asarray(series.support_x_m, dtype=float), 3))
 
     def lowpass(x: np.ndarray) -> np.ndarray:
         return butterworth_lowpass(x, dt_s, flt.order, flt.cutoff_Hz, zero_phase=flt.zero_phase)
 
-    labels = [
-        f"pantograph {p['index']} ({p.get('name', '')})".replace(" ()", "")
-        for p in summary["pantographs"]
-    ]
+    labels = [f"pantograph {p.index} ({p.name})".replace(" ()", "") for p in summary.pantographs]
     force_traces, height_traces, spectra = [], [], []
     for i in range(series.n_pantographs):
         x = np.asarray(series.contact_x_m[i], dtype=float)
@@ -94,40 +92,39 @@ def report_figures(summary: dict, series, scenario, static: dict | None) -> dict
         else:
             f_Hz, amp = np.zeros(0), np.zeros(0)
         keep = f_Hz <= 25.0
-        p = summary["pantographs"][i]
+        p = summary.pantographs[i]
         spectra.append(
             {
                 "label": labels[i],
                 "f_Hz": f_Hz[keep],
                 "amplitude_N": amp[keep],
-                "std_0_5_N": p["std_0_5_N"] if p["std_0_5_N"] is not None else float("nan"),
-                "std_5_20_N": p["std_5_20_N"] if p["std_5_20_N"] is not None else float("nan"),
+                "std_0_5_N": _nan(p.std_0_5_N),
+                "std_5_20_N": _nan(p.std_5_20_N),
             }
         )
     histograms = []
-    for label, p in zip(labels, summary["pantographs"], strict=True):
-        hist = p.get("histogram") or {"edges_N": [], "counts": []}
+    for label, p in zip(labels, summary.pantographs, strict=True):
         histograms.append(
             {
                 "label": label,
-                "edges_N": hist["edges_N"],
-                "counts": hist["counts"],
-                "mean_N": _nan(p["mean_N"]),
-                "std_N": _nan(p["std_N"]),
-                "skewness": _nan(p["skewness"]),
-                "excess_kurtosis": _nan(p["excess_kurtosis"]),
+                "edges_N": p.histogram.edges_N,
+                "counts": p.histogram.counts,
+                "mean_N": _nan(p.mean_N),
+                "std_N": _nan(p.std_N),
+                "skewness": _nan(p.skewness),
+                "excess_kurtosis": _nan(p.excess_kurtosis),
             }
         )
     uplifts = [
         {
             "label": label,
             "points": [
-                (u["x_m"], u["uplift_mm"])
-                for u in p["uplift_at_supports"]
-                if u["uplift_mm"] is not None and np.isfinite(u["uplift_mm"])
+                (u.x_m, u.uplift_mm)
+                for u in p.uplift_at_supports
+                if u.uplift_mm is not None and np.isfinite(u.uplift_mm)
             ],
         }
-        for label, p in zip(labels, summary["pantographs"], strict=True)
+        for label, p in zip(labels, summary.pantographs, strict=True)
     ]
     out = {
         "contact_force": plots.contact_force_svg(

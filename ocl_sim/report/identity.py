@@ -1,6 +1,6 @@
 """Who computed a result and where: the tool (version, git commit, libraries) and the machine.
 
-Printed in the header of the run report and the certificate (issue 6, issue 8).
+Printed in the header of the run report and the certificate (docs/report.md).
 """
 
 from __future__ import annotations

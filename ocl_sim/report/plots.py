@@ -56,7 +56,7 @@ def elasticity_svg(
     return figure_svg(fig)
 
 
-# -- run report (issue 6) ----------------------------------------------------------------------
+# -- run report (docs/report.md) ---------------------------------------------------------------
 _COLOURS = ("#1f4e79", "#c55a11", "#548235", "#7030a0", "#bf9000", "#2f5597")
 _SECTION_COLOUR = "#fff2cc"
 

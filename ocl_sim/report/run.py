@@ -1,11 +1,11 @@
-"""The HTML validation report of a run: ``report.html`` in every run folder (issue 6).
+"""The HTML validation report of a run: ``report.html`` in every run folder.
 
 One self-contained file rendered with Jinja2 from ``templates/report.html``: inline CSS, plots
 as inline SVG (:mod:`ocl_sim.report.figures`, drawn by :mod:`ocl_sim.report.plots`), no
 external resources and no JavaScript, printable on A4. What it contains and why is described
 in ``docs/report.md``.
 
-:func:`render_run_report` is called by :func:`ocl_sim.run.pipeline.run_scenario` inside the atomic
+:func:`render_run_report` is called by :func:`ocl_sim.run.run.run_scenario` inside the atomic
 write of the run folder; everything it needs is what the run already computed (the summary,
 the time histories, the compiled model); the static check of clause 7.3 (elasticity curve) is
 computed here (:func:`ocl_sim.report.static.static_for_report`).
@@ -17,16 +17,18 @@ from typing import Any
 
 import numpy as np
 
-from ocl_sim.assess.checks import check_counts, shown_decimals, verdict, with_strict
+from ocl_sim.assess.checks import shown_decimals
 from ocl_sim.model.summary import model_summary
 from ocl_sim.report.figures import report_figures
 from ocl_sim.report.identity import now_utc, tool_identity
 from ocl_sim.report.static import static_for_report
 from ocl_sim.report.templating import environment
+from ocl_sim.results.contract import Check, Summary
 
 __all__ = [
     "QUANTITY_LABELS",
     "STATISTICS_ROWS",
+    "limits_text",
     "render_run_report",
     "report_context",
 ]
@@ -70,7 +72,7 @@ QUANTITY_LABELS = {
 
 
 # -- the report --------------------------------------------------------------------------------
-def _model_section(scenario, model, summary: dict) -> dict[str, Any]:
+def _model_section(scenario, model, summary: Summary) -> dict[str, Any]:
     ms = model_summary(model, scenario)
     wires = scenario.catenary.wires
     n_cw = wires.contact.count
@@ -110,7 +112,7 @@ def _model_section(scenario, model, summary: dict) -> dict[str, Any]:
                 "span_lengths": ", ".join(f"{v:g}" for v in distinct),
             }
         )
-    forces = summary.get("run", {}).get("uplift_force_N", [])
+    forces = summary.run.uplift_force_N
     train = []
     for i, tp in enumerate(scenario.operation.train):
         spec = scenario.pantographs[tp.pantograph]
@@ -144,7 +146,7 @@ def _model_section(scenario, model, summary: dict) -> dict[str, Any]:
 
 
 def report_context(
-    summary: dict,
+    summary: Summary,
     series,
     scenario,
     model,
@@ -152,26 +154,28 @@ def report_context(
     static_note: str = "",
     date: str | None = None,
 ) -> dict[str, Any]:
-    """Everything ``templates/report.html`` shows (plain data and inline SVG strings)."""
-    # with_strict: a summary.json written before "shown"/"passed_strict" existed still renders
-    checks = [with_strict(c) for c in summary["checks"]]
-    passed = sum(1 for c in checks if c["passed"])
+    """Everything ``templates/report.html`` shows (plain data and inline SVG strings).
+
+    ``summary`` is handed to the template as it is (``s.pantographs``, ``p[key]`` for the keys of
+    :data:`STATISTICS_ROWS`: Jinja reads attributes); the rows of the checks table are dicts,
+    a check's fields with its label, limits and print format, made here in one place.
+    """
     check_rows = []
-    for c in checks:
+    for c in summary.checks:
         check_rows.append(
             {
-                **c,
-                "label": QUANTITY_LABELS.get(c["quantity"], c["quantity"]),
-                "limits": _limits(c),
+                **c.model_dump(),
+                "label": QUANTITY_LABELS.get(c.quantity, c.quantity),
+                "limits": limits_text(c),
                 "shown_format": f"%.{shown_decimals(c)}f",
-                "rounded_only": bool(c["passed"] and not c["passed_strict"]),
+                "rounded_only": c.passed and not c.passed_strict,
             }
         )
     static_rows = []
     if static is not None:
         for c in static.get("checks", []):
             static_rows.append({**c, "label": QUANTITY_LABELS.get(c["quantity"], c["quantity"])})
-    tables = sorted({c["clause"] for c in checks})
+    tables = sorted({c.clause for c in summary.checks})
     target = scenario.validation.dynamic
     return {
         "summary": summary,
@@ -181,15 +185,15 @@ def report_context(
         "date": date or now_utc(),
         "model": _model_section(scenario, model, summary),
         "solver": scenario.solver,
-        "filter": summary["filter"],
+        "filter": summary.filter,
         "bands": scenario.analysis.bands,
         "section_kind": scenario.analysis.section.kind,
         "plots": report_figures(summary, series, scenario, static),
         "statistics_rows": STATISTICS_ROWS,
         "checks": check_rows,
-        "checks_passed": passed,
-        "checks_passed_strict": check_counts(checks)["checks_passed_strict"],
-        "verdict_strict": summary.get("verdict_strict", verdict(checks, strict=True)),
+        "checks_passed": summary.checks_passed,
+        "checks_passed_strict": summary.checks_passed_strict,
+        "verdict_strict": summary.verdict_strict,
         "rounded_only": [c for c in check_rows if c["rounded_only"]],
         "check_clauses": tables,
         "target": target,
@@ -197,14 +201,15 @@ def report_context(
         "static_note": static_note,
         "static_rows": static_rows,
         "static_passed": sum(1 for c in static_rows if c["passed"]),
-        "verdict": summary["verdict"],
+        "verdict": summary.verdict,
         "failed": [c for c in check_rows if not c["passed"]],
     }
 
 
-def _limits(c: dict) -> str:
-    lo, hi = c.get("lower"), c.get("upper")
-    if c.get("quantity") == "contact_loss_pct" and lo is not None and lo == hi:
+def limits_text(c: Check) -> str:
+    """The range of a check as the report prints it: ``31.9 to 34.8``, ``≤ 0``, ``143``."""
+    lo, hi = c.lower, c.upper
+    if c.quantity == "contact_loss_pct" and lo is not None and lo == hi:
         return f"≤ {hi:g}"
     if lo is None and hi is not None:
         return f"≤ {hi:g}"
@@ -218,7 +223,7 @@ def _limits(c: dict) -> str:
 def render_run_report(
     loaded,
     prep,
-    summary: dict,
+    summary: Summary,
     series,
     date: str | None = None,
     rerendered: bool = False,
@@ -230,9 +235,9 @@ def render_run_report(
     loaded
         The :class:`~ocl_sim.spec.files.LoadedScenario` that was run.
     prep
-        The run's :class:`~ocl_sim.run.pipeline.Prepared` (compiled model and equilibrium).
+        The run's :class:`~ocl_sim.run.prepare.Prepared` (compiled model and equilibrium).
     summary
-        The run's ``summary.json`` content.
+        The run's ``summary.json``.
     series
         The run's :class:`~ocl_sim.results.timeseries.TimeSeries`.
     date

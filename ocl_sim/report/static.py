@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from ocl_sim import __version__
-from ocl_sim.assess.static_check import run_static_check
+from ocl_sim.assess.static_check import run_static_check, statics_result
 from ocl_sim.errors import OclError
 from ocl_sim.model.compile import compile_model
 from ocl_sim.report.plots import elasticity_svg
@@ -128,28 +128,7 @@ def static_for_report(
         )
     except (OclError, ValueError, RuntimeError, np.linalg.LinAlgError) as exc:
         return None, f"The elasticity could not be computed: {exc}"
-    result = {
-        "scenario": scenario.name,
-        "force_N": DEFAULT_ELASTICITY_FORCE_N,
-        "span": {
-            "tension_length": tl.name,
-            "index": span + 1,
-            "start_m": res.start_m,
-            "length_m": res.length_m,
-        },
-        "points": [
-            {
-                "kind": p.kind,
-                "index": p.index,
-                "cw": p.cw,
-                "x_m": p.x_m,
-                "presag_mm": p.presag_mm,
-                "elasticity_mm_N": p.elasticity_mm_N,
-                "dropper_length_m": p.dropper_length_m,
-            }
-            for p in res.points
-        ],
-        "elasticity_curve": [[float(x), float(e)] for x, e in res.curve],
+    result = statics_result(scenario.name, DEFAULT_ELASTICITY_FORCE_N, tl.name, span, res) | {
         "checks": [],
         "verdict": "none",
         "table": None,

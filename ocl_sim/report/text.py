@@ -7,17 +7,10 @@ Read from ``summary.json`` alone (docs/results.md), so it can be written again f
 
 from __future__ import annotations
 
-from typing import Any
+from ocl_sim.assess.checks import PRECISION_RULE, shown_decimals
+from ocl_sim.results.contract import Summary
 
-from ocl_sim.assess.checks import (
-    PRECISION_RULE,
-    check_counts,
-    shown_decimals,
-    verdict,
-    with_strict,
-)
-
-__all__ = ["TEXT_FIGURES", "report_text"]
+__all__ = ["TEXT_FIGURES", "number_text", "report_text"]
 
 #: The clause-9 outputs of ``report.txt``, in order (summary key, label); ``convergence.py``
 #: takes its labels from here.
@@ -39,47 +32,51 @@ TEXT_FIGURES: tuple[tuple[str, str], ...] = (
 )
 
 
-def report_text(summary: dict[str, Any]) -> str:
-    """A plain-text table of the results and checks (the HTML report has its own issue)."""
+def number_text(v: float | None, spec: str) -> str:
+    """``v`` formatted by ``spec``; ``None`` (a value that was not finite: ``null`` in
+    ``summary.json``) as ``nan``, as the float would print."""
+    return format(float("nan") if v is None else v, spec)
+
+
+def report_text(summary: Summary) -> str:
+    """A plain-text table of the results and checks (the HTML one: report/run.py)."""
+    s = summary
+    section = s.analysis_section_m
     lines = [
-        f"scenario {summary['scenario']}  speed {summary['speed_kmh']:g} km/h  "
-        f"section {summary['analysis_section_m'][0]:g}-{summary['analysis_section_m'][1]:g} m",
-        f"filter: {summary['filter']['note']}",
+        f"scenario {s.scenario}  speed {s.speed_kmh:g} km/h  "
+        f"section {section[0]:g}-{section[1]:g} m",
+        f"filter: {s.filter.note}",
         "",
-        f"{'quantity':<24}"
-        + "".join(f"{'pantograph ' + str(p['index']):>16}" for p in summary["pantographs"]),
+        f"{'quantity':<24}" + "".join(f"{'pantograph ' + str(p.index):>16}" for p in s.pantographs),
     ]
     for k, label in TEXT_FIGURES:
-        lines.append(f"{label:<24}" + "".join(f"{p[k]:>16.2f}" for p in summary["pantographs"]))
-    if summary["checks"]:
+        values = (number_text(getattr(p, k), ">16.2f") for p in s.pantographs)
+        lines.append(f"{label:<24}" + "".join(values))
+    if s.checks:
         lines += [
             "",
             f"{'check':<24}{'pant':>5}{'value':>10}{'compared':>10}{'range':>20}  "
             f"{'printed':<9}strict",
         ]
-        for c in map(with_strict, summary["checks"]):
-            rng = f"{c['lower']:g} to {c['upper']:g}"
-            value = "nan" if c["value"] is None else f"{c['value']:.2f}"
-            shown = "nan" if c["shown"] is None else f"{c['shown']:.{shown_decimals(c)}f}"
-            rounded_only = c["passed"] and not c["passed_strict"]
+        for c in s.checks:
+            rng = f"{number_text(c.lower, 'g')} to {number_text(c.upper, 'g')}"
+            value = "nan" if c.value is None else f"{c.value:.2f}"
+            shown = "nan" if c.shown is None else f"{c.shown:.{shown_decimals(c)}f}"
+            rounded_only = c.passed and not c.passed_strict
             mark = "  <- passes only at printed precision" if rounded_only else ""
             lines.append(
-                f"{c['quantity']:<24}{c['pantograph']:>5}{value:>10}{shown:>10}{rng:>20}  "
-                f"{'pass' if c['passed'] else 'FAIL':<9}{'pass' if c['passed_strict'] else 'FAIL'}"
-                + mark
+                f"{c.quantity:<24}{c.pantograph:>5}{value:>10}{shown:>10}{rng:>20}  "
+                f"{'pass' if c.passed else 'FAIL':<9}{'pass' if c.passed_strict else 'FAIL'}" + mark
             )
         lines += ["", PRECISION_RULE]
-    lines += ["", f"verdict: {summary['verdict']}"]
-    reasons = summary.get("untrustworthy_reasons") or []
-    if reasons:
+    lines += ["", f"verdict: {s.verdict}"]
+    if s.untrustworthy_reasons:
         lines[-1] += " (the results cannot be trusted; the checks above do not count)"
-        lines += [f"  untrustworthy: {r}" for r in reasons]
+        lines += [f"  untrustworthy: {r}" for r in s.untrustworthy_reasons]
         return "\n".join(lines) + "\n"
-    counts = check_counts(summary["checks"])
-    if counts["checks_passed_strict"] != counts["checks_passed"]:
+    if s.checks_passed_strict != s.checks_passed:
         lines[-1] += (
-            f" ({counts['checks_passed']}/{counts['checks_total']} checks at printed precision); "
-            f"strict: {verdict(summary['checks'], strict=True)} "
-            f"({counts['checks_passed_strict']}/{counts['checks_total']})"
+            f" ({s.checks_passed}/{s.checks_total} checks at printed precision); "
+            f"strict: {s.verdict_strict} ({s.checks_passed_strict}/{s.checks_total})"
         )
     return "\n".join(lines) + "\n"

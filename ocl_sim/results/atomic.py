@@ -35,9 +35,11 @@ from ocl_sim.errors import ScenarioError
 from ocl_sim.results.locks import lock_folder, make_temp_dir, remove_path, temp_name
 
 __all__ = [
+    "USE_EXCHANGE",
     "atomic_folder",
     "check_output_folder",
     "output_folder_problem",
+    "renameat2",
     "write_text_atomic",
 ]
 
@@ -46,8 +48,9 @@ MAX_INSTALL_ATTEMPTS = 1000
 #: ``renameat2`` flag: swap the two names atomically.
 _RENAME_EXCHANGE = 2
 _AT_FDCWD = -100
-#: Whether to try ``renameat2(RENAME_EXCHANGE)``; set to False once it is known not to work.
-_EXCHANGE = True
+#: Whether :func:`atomic_folder` tries ``renameat2(RENAME_EXCHANGE)`` first; switched off once
+#: the kernel or file system is found not to offer it. False: the rename-aside way only.
+USE_EXCHANGE = True
 
 
 # -- installing the new folder --------------------------------------------------------------
@@ -62,23 +65,25 @@ def _libc_renameat2():
     return fn
 
 
-_renameat2 = _libc_renameat2()
+#: The C library's ``renameat2`` (Linux, glibc ≥ 2.28), or None where it has none (then
+#: :func:`atomic_folder` renames the old folder aside).
+renameat2 = _libc_renameat2()
 
 
 def _exchange(a: Path, b: Path) -> bool:
     """Swap ``a`` and ``b`` in one system call; False where ``b`` does not exist or the
-    exchange is not available (then :data:`_EXCHANGE` is switched off)."""
-    global _EXCHANGE
-    if not _EXCHANGE or _renameat2 is None:
+    exchange is not available (then :data:`USE_EXCHANGE` is switched off)."""
+    global USE_EXCHANGE
+    if not USE_EXCHANGE or renameat2 is None:
         return False
-    rc = _renameat2(_AT_FDCWD, os.fsencode(a), _AT_FDCWD, os.fsencode(b), _RENAME_EXCHANGE)
+    rc = renameat2(_AT_FDCWD, os.fsencode(a), _AT_FDCWD, os.fsencode(b), _RENAME_EXCHANGE)
     if rc == 0:
         return True
     err = ctypes.get_errno()
     if err == errno.ENOENT and os.path.lexists(a):
         return False  # nothing to swap with
     if err in (errno.EINVAL, errno.ENOSYS, errno.EOPNOTSUPP, errno.EPERM):
-        _EXCHANGE = False  # not on this kernel or file system
+        USE_EXCHANGE = False  # not on this kernel or file system
         return False
     raise OSError(err, os.strerror(err), str(a), None, str(b))
 

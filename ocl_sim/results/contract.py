@@ -7,8 +7,8 @@ value derived again, and no file carries keys a reader would ignore); types are 
 (``"143.1"`` is no number); non-finite numbers are ``null`` (``float | None``). Keys older
 summaries of this version lack are derived where absent, as ``with_strict``, ``check_counts``
 and ``verdict`` (``ocl_sim.assess.checks``) derive them (``run.advisories`` and
-``untrustworthy_reasons``: empty). A :class:`Summary` is consistent, as ``summary_problems``
-checks: its counts and verdicts follow from its checks.
+``untrustworthy_reasons``: empty). A :class:`Summary` is consistent: its counts and verdicts
+follow from its checks (:meth:`Summary.problems` lists what is not, one located line each).
 """
 
 import json

@@ -1,5 +1,5 @@
 """The manifest of a run folder: ``manifest.json``, the SHA-256 of every file it binds
-(issue 13, item 3; docs/results.md "manifest.json").
+(docs/results.md, "Integrity of a run folder").
 
 The run writes it last, into its temporary folder (:func:`write_manifest`); ``ocl report``
 checks the folder's files against it (:func:`ocl_sim.run.folder.read_run_folder`, with

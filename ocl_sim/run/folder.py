@@ -17,6 +17,7 @@ from typing import Any
 
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.errors import ScenarioError
+from ocl_sim.results.contract import Summary
 from ocl_sim.results.manifest import (
     BOUND_FILES,
     MANIFEST_NAME,
@@ -24,7 +25,6 @@ from ocl_sim.results.manifest import (
     manifest_problem,
     sha256_bytes,
 )
-from ocl_sim.results.summary import summary_problems
 from ocl_sim.results.timeseries import TimeSeries, read_timeseries
 from ocl_sim.spec.files import LoadedScenario, input_sha256
 
@@ -38,7 +38,7 @@ class RunFolder:
     folder: Path
     loaded: LoadedScenario
     """The scenario of ``scenario.resolved.yaml``."""
-    summary: dict[str, Any]
+    summary: Summary
     series: TimeSeries | None
     """``None`` when read with ``series=False``."""
     manifest: dict[str, Any]
@@ -48,8 +48,9 @@ def read_run_folder(folder: Path, series: bool = True) -> RunFolder:
     """Read a run folder and verify that its files belong together and are unchanged.
 
     In order: the bound files are present; ``manifest.json`` is there and sound; every file
-    it lists has the SHA-256 it records (``report.txt`` where present); ``summary.json`` is
-    JSON of the structure of docs/results.md (:func:`summary_problems`); the resolved scenario
+    it lists has the SHA-256 it records (``report.txt`` where present); ``summary.json`` is a
+    :class:`~ocl_sim.results.contract.Summary` (docs/results.md: no key unknown, missing or of
+    the wrong type; counts and verdicts that follow from the checks); the resolved scenario
     loads and is the one ``summary.json`` was computed from (``input_sha256``); and the time
     series reads and has the summary's pantographs. ``summary.json`` and ``timeseries.h5``
     are parsed from the very bytes whose hash was checked.
@@ -116,28 +117,29 @@ def read_run_folder(folder: Path, series: bool = True) -> RunFolder:
         raise ScenarioError(lines)
     spath = folder / "summary.json"
     try:
-        summary = json.loads(data["summary.json"].decode("utf-8"))
+        parsed_summary = json.loads(data["summary.json"].decode("utf-8"))
     except UnicodeDecodeError as exc:
         raise ScenarioError(f"{spath}: not UTF-8 ({exc.reason} at byte {exc.start})") from None
     except (ValueError, RecursionError) as exc:
         raise ScenarioError(
             f"{spath}: not valid JSON ({exc}), expected the summary.json that ocl run writes"
         ) from None
-    problems = summary_problems(summary)
+    problems = Summary.problems(parsed_summary)
     if problems:
         shown = problems[:10] + (
             [f"... and {len(problems) - 10} more"] if len(problems) > 10 else []
         )
         raise ScenarioError([f"{spath}: {p}" for p in shown])
+    summary = Summary.model_validate(parsed_summary)
     ypath = folder / "scenario.resolved.yaml"
     loaded = load_scenario(ypath)
     actual = input_sha256(loaded.scenario)
-    if summary["input_sha256"] != actual:
+    if summary.input_sha256 != actual:
         raise ScenarioError(
-            f"{ypath}: does not match summary.json (input_sha256 {summary['input_sha256'][:12]}…, "
+            f"{ypath}: does not match summary.json (input_sha256 {summary.input_sha256[:12]}…, "
             f"the file gives {actual[:12]}…); expected the files of one run: {rerun}"
         )
-    n_p = len(summary["pantographs"])
+    n_p = len(summary.pantographs)
     if len(loaded.scenario.operation.train) != n_p:
         raise ScenarioError(
             f"{spath}: pantographs: has {n_p} entries, expected "
@@ -164,8 +166,8 @@ def read_run_folder(folder: Path, series: bool = True) -> RunFolder:
                 "one sample per time step for each"
             )
         name = ts.attributes.get("scenario")
-        if name is not None and name != summary["scenario"]:
+        if name is not None and name != summary.scenario:
             raise ScenarioError(
-                f"{tpath}: is of scenario {name!r}, expected {summary['scenario']!r} (summary.json)"
+                f"{tpath}: is of scenario {name!r}, expected {summary.scenario!r} (summary.json)"
             )
     return RunFolder(folder, loaded, summary, ts, manifest)

@@ -1,8 +1,10 @@
 """The plan of a run: where the pantographs start, how long it lasts, what the solver gets.
 
 :func:`plan_run` places the train so that the analysis section sees no start-up transient
-(docs/dynamic.md); :func:`target_mean_forces_N`, :func:`pantograph_inputs` and
-:func:`dynamic_settings` turn the scenario's train and ``solver`` into the solver's inputs.
+(docs/dynamic.md); :func:`pantograph_inputs` and :func:`dynamic_settings` turn the scenario's
+train and ``solver`` into the solver's inputs. :func:`target_mean_forces_N` (defined in
+:mod:`ocl_sim.assess.quantities`) and :data:`TAIL_S` (defined in :mod:`ocl_sim.post.filters`)
+are imported from the lower stages and offered here too, where the run's modules look for them.
 """
 
 from __future__ import annotations
@@ -12,9 +14,11 @@ from typing import Any
 
 from ocl_sim.assess.discretisation import discretisation_advisories
 from ocl_sim.assess.plausibility import plan_advisories
+from ocl_sim.assess.quantities import target_mean_forces_N
 from ocl_sim.errors import ModelError
 from ocl_sim.model.model import Model
 from ocl_sim.model.pantograph import pantograph_chain, pantograph_matrices, uplift_force_for_mean
+from ocl_sim.post.filters import TAIL_S
 from ocl_sim.run.geometry import analysis_section_m, line_spans, longest_contact_element_m
 from ocl_sim.solve.settings import DynamicSettings, PantographInput
 from ocl_sim.spec.scenario import Scenario
@@ -39,9 +43,6 @@ MIN_RUN_IN_SPANS = 3.0
 ADVISORY_RUN_IN_SPANS = 10.0
 #: Clearance of the leading pantograph from the last anchor when the run ends [spans].
 END_CLEARANCE_SPANS = 1.0
-#: Simulated time after the last pantograph leaves the analysis section [s] (end transients
-#: of the zero-phase filter: a few n/(2π f_c) = 0.05 s for n = 6, f_c = 20 Hz).
-TAIL_S = 0.25
 
 
 @dataclass(frozen=True)
@@ -169,19 +170,6 @@ def plan_run(model: Model, scenario: Scenario, settings: DynamicSettings | None 
         end_clearance_m=clearance,
         advisories=tuple(advisories),
     )
-
-
-def target_mean_forces_N(scenario: Scenario) -> list[float]:
-    """Mean contact force of each pantograph (Table 3; or static + aerodynamic law) [N]."""
-    v = scenario.operation.speed_kmh
-    out = []
-    for p in scenario.operation.train:
-        f = p.force
-        if f.kind == "mean":
-            out.append(float(f.mean_contact_force_N))
-        else:
-            out.append(float(f.static_force_N + f.coefficient_N_h2_km2 * v**2))
-    return out
 
 
 def pantograph_inputs(

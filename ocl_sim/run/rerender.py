@@ -68,7 +68,7 @@ def render_folder_report(run_dir: Path, date: str | None = None) -> str:
         AttributeError,
         jinja2.UndefinedError,
     ) as exc:
-        # summary_problems() admits what ocl run writes; this is only a last guard
+        # the contract (Summary) admits what ocl run writes; this is only a last guard
         raise ScenarioError(
             f"{Path(run_dir) / 'summary.json'}: cannot be rendered ({type(exc).__name__}: "
             f"{exc}), expected the summary.json that ocl run writes"

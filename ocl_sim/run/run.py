@@ -1,5 +1,5 @@
 """One run: compile → static equilibrium → dynamic passage → clause-9 post-processing → assess →
-write ``DIR/<name>/`` (design notes §1).
+write ``DIR/<name>/`` (docs/architecture.md).
 
 :func:`run_scenario` only calls the stages in order, each a plain function of its own module:
 :mod:`~ocl_sim.run.prepare` (model, equilibrium, plan), :mod:`~ocl_sim.run.mean_force` (the
@@ -13,13 +13,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
 
 from ocl_sim import __version__
 from ocl_sim.assess.checks import UNTRUSTWORTHY, assess
 from ocl_sim.report.run import render_run_report
 from ocl_sim.report.text import report_text
 from ocl_sim.results.atomic import atomic_folder
+from ocl_sim.results.contract import Summary
 from ocl_sim.results.manifest import write_manifest
 from ocl_sim.results.summary import write_summary
 from ocl_sim.results.timeseries import TimeSeries, write_timeseries
@@ -38,7 +38,7 @@ class RunResult:
     """What :func:`run_scenario` produced."""
 
     folder: Path
-    summary: dict[str, Any]
+    summary: Summary
     series: TimeSeries
     simulation: Simulation
     passes: int
@@ -52,7 +52,7 @@ class RunResult:
         to represent the case, not a result of the checks, so they share the solver failure's
         status 3: a script reading 1 as "the model fails validation" must not read them so.
         """
-        v = self.summary["verdict"]
+        v = self.summary.verdict
         return 3 if v == UNTRUSTWORTHY else 1 if v == "fail" else 0
 
 

@@ -6,7 +6,7 @@ plus the response to the pair forces ``F`` of the unilateral contacts
 contact vectors and dropper columns and ``A⁻¹ e_k`` the columns of
 :class:`~ocl_sim.solve.banded.ColumnCache`. :class:`ActiveSet` solves that dense system for a
 trial set of pairs in contact and slack droppers and updates the sets from the result until
-they are consistent (design §4; :mod:`ocl_sim.solve.dynamic`).
+they are consistent (docs/dynamic.md; :mod:`ocl_sim.solve.dynamic`).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Time integration of the pantographs passing the line (EN 50318:2018, 5.1, 8, 9; design §4).
+"""Time integration of the pantographs passing the line (EN 50318:2018, 5.1, 8, 9; docs/dynamic.md).
 
 Formulation
 -----------

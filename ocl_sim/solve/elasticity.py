@@ -4,7 +4,7 @@ The elasticity of the overhead contact line (EN 50318:2018, 7.3; Tables A.2–A.
 vertical force of 200 N"; Table B.46: "applying an uplift of 100 mm") is the uplift of the
 contact wire at a point divided by the vertical force applied there.
 
-Perturbation model (design notes §4): the wires' stiffness about the equilibrium, every dropper
+Perturbation model (docs/static.md §4): the wires' stiffness about the equilibrium, every dropper
 a spring ``k_t`` in tension, the messenger supports fixed or sprung, the wire ends anchored, and
 the steady arms without vertical stiffness (their static force stays what it was). A dropper of
 static tension ``R`` whose elongation changes by ``δ`` carries ``R + k_t·δ`` while that is

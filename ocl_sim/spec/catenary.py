@@ -1,7 +1,7 @@
 """Overhead contact line (catenary) description: wires, droppers, supports, layout.
 
 Geometry is given on one chainage axis ``x_m`` shared by every tension length, so an overlap is
-simply two tension lengths whose supports share a stretch of chainage (design notes §3).
+simply two tension lengths whose supports share a stretch of chainage (docs/scenarios.md).
 Heights are absolute or relative to the nominal contact-wire height (A.2.1); either works as
 long as a scenario is consistent.
 """

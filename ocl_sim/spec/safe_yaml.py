@@ -27,9 +27,10 @@ from ocl_sim.spec.budget import MAX_ALIASES, MAX_DEPTH, MAX_NODES, Budget
 from ocl_sim.spec.locations import Loc, format_loc, line_col
 from ocl_sim.spec.text import one_line
 
-# libyaml's parser (PyYAML imports yaml.cyaml only where it was built with libyaml); the
-# composer below is ours either way.
-_FastParser = getattr(getattr(yaml, "cyaml", None), "CParser", None)
+#: libyaml's event parser, or None where PyYAML was built without libyaml (PyYAML imports
+#: ``yaml.cyaml`` only then); None makes :func:`compose_document` use PyYAML's pure-Python
+#: parser. The composer is ours either way.
+LIBYAML_PARSER = getattr(getattr(yaml, "cyaml", None), "CParser", None)
 
 # The characters YAML 1.1 allows (PyYAML's Reader.NON_PRINTABLE) less a stray byte-order mark
 # (libyaml rejects it).
@@ -122,8 +123,8 @@ class _LimitError(Exception):
 
 
 def _parser(text: str) -> Any:
-    if _FastParser is not None:
-        return _FastParser(text)
+    if LIBYAML_PARSER is not None:
+        return LIBYAML_PARSER(text)
     return _PyParser(text)  # pragma: no cover
 
 

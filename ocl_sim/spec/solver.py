@@ -1,4 +1,4 @@
-"""Solver settings (design notes §4): one set of defaults for every case."""
+"""Solver settings: one set of defaults for every case (docs/dynamic.md, docs/validation.md)."""
 
 from typing import Annotated, Literal
 

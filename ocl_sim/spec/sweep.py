@@ -23,7 +23,7 @@ from typing import Annotated, Any
 
 from pydantic import AfterValidator, Field, field_validator, model_validator
 
-from ocl_sim.results.summary import PANTOGRAPH_KEYS
+from ocl_sim.results.contract import PantographResult
 from ocl_sim.spec.base import StrictModel
 
 __all__ = ["METRICS", "FieldPath", "SweepFile", "SweepSpec", "parse_field_path"]
@@ -97,8 +97,23 @@ def _check_metric(name: str) -> str:
     return name
 
 
-#: The per-pantograph numbers of ``summary.json`` that ``summary.csv`` lists as ``p<i>.<name>``.
-METRICS = tuple(k for k in PANTOGRAPH_KEYS if k not in ("index", "uplift_at_supports"))
+#: Fields of a pantograph's results that are no column of ``summary.csv``: identity, lists and
+#: tables, and the mean displacement of the lowest stage.
+_NOT_METRICS = frozenset(
+    {
+        "index",
+        "name",
+        "contact_point_range_per_span_mm",
+        "uplift_at_supports",
+        "bands",
+        "histogram",
+        "n_samples",
+        "mean_lowest_stage_mm",
+    }
+)
+#: The per-pantograph numbers of ``summary.json`` that ``summary.csv`` lists as ``p<i>.<name>``:
+#: fields of :class:`~ocl_sim.results.contract.PantographResult`, in their order.
+METRICS = tuple(k for k in PantographResult.model_fields if k not in _NOT_METRICS)
 
 #: A field path of the scenario language (see :func:`parse_field_path`).
 FieldPath = Annotated[str, Field(min_length=1, max_length=300), AfterValidator(_check_path)]

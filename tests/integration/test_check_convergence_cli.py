@@ -5,11 +5,13 @@ import json
 import math
 
 import pytest
+from summary_data import pantograph_dict
 from typer.testing import CliRunner
 
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.batch.convergence import CONVERGENCE_KEYS, changes, halved
 from ocl_sim.cli import app
+from ocl_sim.results.contract import PantographResult
 from ocl_sim.results.summary import read_summary
 
 runner = CliRunner()
@@ -32,11 +34,18 @@ def short_path(tmp_path, short_scenario_factory):
     return path
 
 
+def _result(**values):
+    return PantographResult.model_validate(pantograph_dict(1, **values))
+
+
 def test_changes_are_absolute_and_relative():
-    base = [{"index": 1, "mean_N": 100.0, "std_N": 20.0, "contact_loss_pct": 0.0}]
-    other = [{"index": 1, "mean_N": 101.0, "std_N": 19.0, "contact_loss_pct": 0.5}]
+    base = [_result(mean_N=100.0, std_N=20.0, contact_loss_pct=0.0, min_N=None)]
+    other = [_result(mean_N=101.0, std_N=19.0, contact_loss_pct=0.5)]
     rows = {r["quantity"]: r for r in changes(base, other)}
-    assert set(rows) == {"mean_N", "std_N", "contact_loss_pct"}  # keys the base lacks: left out
+    assert set(rows) == {k for k, _ in CONVERGENCE_KEYS}
+    assert rows["mean_N"]["change"] == pytest.approx(1.0)
+    assert rows["max_N"]["change"] == 0.0  # 1.5 both
+    assert math.isnan(rows["min_N"]["base"])  # null (not finite) in the base: NaN
     assert rows["std_N"]["change"] == pytest.approx(-1.0)
     assert rows["std_N"]["relative_change"] == pytest.approx(-0.05)
     assert rows["contact_loss_pct"]["change"] == 0.5
@@ -68,17 +77,17 @@ def test_check_convergence_reports_every_clause_9_value(short_path, tmp_path):
     folder = out / "short_id1"
     summary = read_summary(folder / "summary.json")
     # verdict and exit status: those of the run
-    assert result.exit_code == (1 if summary["verdict"] == "fail" else 0), result.output
+    assert result.exit_code == (1 if summary.verdict == "fail" else 0), result.output
     # the run's folder: its own files (the run at the scenario's settings) plus convergence.json
     names = {p.name for p in folder.iterdir()}
     assert names == {*RUN_FILES, "convergence.json"}
     assert not [p for p in out.iterdir() if p.name.startswith(".")]
-    assert summary["solver"]["time_step_s"] == 1e-3
-    assert summary["solver"]["element_length_m"] == 0.5
+    assert summary.solver.time_step_s == 1e-3
+    assert summary.solver.element_length_m == 0.5
     conv = json.loads((folder / "convergence.json").read_text(encoding="utf-8"))
     assert conv["scenario"] == "short_id1"
     assert conv["base"] == {"time_step_s": 1e-3, "element_length_m": 0.5}
-    assert conv["uplift_force_N"] == summary["run"]["uplift_force_N"]
+    assert conv["uplift_force_N"] == summary.run.uplift_force_N
     by_name = {v["name"]: v for v in conv["variants"]}
     assert set(by_name) == {"time_step_half", "element_length_half"}
     assert (
@@ -93,11 +102,11 @@ def test_check_convergence_reports_every_clause_9_value(short_path, tmp_path):
     for v in conv["variants"]:
         assert "error" not in v, v.get("error")
         rows = {(c["pantograph"], c["quantity"]): c for c in v["changes"]}
-        assert set(rows) == {(p["index"], k) for p in summary["pantographs"] for k in keys}
-        for p in summary["pantographs"]:
+        assert set(rows) == {(p.index, k) for p in summary.pantographs for k in keys}
+        for p in summary.pantographs:
             for k in keys:
-                c = rows[(p["index"], k)]
-                assert c["base"] == pytest.approx(p[k])  # against the run's own values
+                c = rows[(p.index, k)]
+                assert c["base"] == pytest.approx(getattr(p, k))  # against the run's own values
                 assert c["change"] == pytest.approx(c["value"] - c["base"])
                 if c["base"]:
                     assert c["relative_change"] == pytest.approx(c["change"] / abs(c["base"]))
@@ -126,7 +135,7 @@ def test_coarse_time_step_advisory_reaches_terminal_summary_and_report(
     assert "note: coarse time step for the mesh: the contact point travels 0.764 m" in result.output
     assert "note: coarse time step for 20 Hz: 5.0 steps per period" in result.output
     summary = read_summary(out / "short_id1" / "summary.json")
-    coarse = [a for a in summary["run"]["advisories"] if a.startswith("coarse time step")]
+    coarse = [a for a in summary.run.advisories if a.startswith("coarse time step")]
     assert len(coarse) == 2
     html = (out / "short_id1" / "report.html").read_text(encoding="utf-8")
     assert "coarse time step for the mesh" in html and "coarse time step for 20 Hz" in html

@@ -238,28 +238,29 @@ MALFORMED = {
     "not JSON": (lambda p: p.write_text('{"scenario": "short_report",', "utf-8"), "not valid JSON"),
     "not UTF-8": (lambda p: p.write_bytes(b'{"scenario": "\xff"}'), "not UTF-8"),
     "deeply nested": (lambda p: p.write_text("[" * 100_000 + "]" * 100_000), "not valid JSON"),
-    "a list": (lambda p: p.write_text("[]", "utf-8"), "the top level: is a list, expected"),
-    "missing pantographs": (
-        _drop_pantographs,
-        "pantographs: missing, expected it as in docs/results.md",
-    ),
+    # the lines of the results contract (ocl_sim.results.contract.Summary): field path, message
+    "a list": (lambda p: p.write_text("[]", "utf-8"), "Input should be a valid dictionary"),
+    "missing pantographs": (_drop_pantographs, "pantographs: Field required"),
     "mean_N a string": (
         lambda s: s["pantographs"][0].update(mean_N="143"),
-        "pantographs[0].mean_N: is a string, expected a number or null",
+        "pantographs[0].mean_N: Input should be a valid number",
     ),
-    "checks an object": (lambda s: s.update(checks={}), "checks: is an object, expected a list"),
+    "checks an object": (lambda s: s.update(checks={}), "checks: Input should be a valid list"),
     "section of one number": (
         lambda s: s.update(analysis_section_m=[1.0]),
-        "analysis_section_m: has 1 entries, expected 2",
+        "analysis_section_m: List should have at least 2 items",
     ),
     "passed a string": (
         lambda s: s["checks"][0].update(passed="yes"),
-        "checks[0].passed: is a string, expected true or false",
+        "checks[0].passed: Input should be a valid boolean",
     ),
-    "verdict a number": (lambda s: s.update(verdict=1), "verdict: is a number, expected a string"),
+    "verdict a number": (
+        lambda s: s.update(verdict=1),
+        "verdict: Input should be 'pass', 'fail', 'none' or 'untrustworthy'",
+    ),
     "filter missing a key": (
         lambda s: s["filter"].pop("cutoff_Hz"),
-        "filter.cutoff_Hz: missing",
+        "filter.cutoff_Hz: Field required",
     ),
 }
 
@@ -277,6 +278,22 @@ def test_a_malformed_summary_is_one_located_line(copy, case):
     # sealed again (as a forger could): the structure is checked, one line, no traceback
     write_manifest(copy)
     (line,) = _refused(copy, f"{path}: ", expected)
+
+
+def test_a_renamed_key_is_refused_not_ignored(copy):
+    # the contract forbids unknown keys (extra="forbid"): a renamed or forged key is an error
+    # of its own, beside the key it replaced, which is missing
+    path = copy / "summary.json"
+    p0 = "pantographs[0]"
+    _edit_summary(
+        copy, lambda s: s["pantographs"][0].update(std_0_5Hz_N=s["pantographs"][0].pop("std_0_5_N"))
+    )
+    write_manifest(copy)
+    lines = _refused(copy)
+    assert lines == [
+        f"{path}: {p0}.std_0_5_N: Field required",
+        f"{path}: {p0}.std_0_5Hz_N: Extra inputs are not permitted",
+    ]
 
 
 def test_a_malformed_timeseries_is_one_located_line(copy):

@@ -11,8 +11,9 @@ from typer.testing import CliRunner
 
 from ocl_sim.cli import app
 from ocl_sim.paths import scenarios_dir
-from ocl_sim.results.summary import PANTOGRAPH_KEYS, SUMMARY_KEYS, read_summary
+from ocl_sim.results.summary import read_summary
 from ocl_sim.results.timeseries import read_timeseries
+from ocl_sim.spec.sweep import METRICS
 
 runner = CliRunner()
 
@@ -63,21 +64,18 @@ def test_annex_a_id1_writes_the_contract(tmp_path):
     names = {p.name for p in folder.iterdir()}
     assert {"scenario.resolved.yaml", "summary.json", "timeseries.h5", "report.txt"} <= names
     assert not any(n.startswith(".") for n in names)
-    s = read_summary(folder / "summary.json")
-    assert all(k in s for k in SUMMARY_KEYS)
-    assert s["analysis_section_m"] == [1100.0, 1650.0]  # middle 10 of 50 spans
-    assert s["filter"]["order"] == 6 and s["filter"]["zero_phase"] is True
-    assert [p["index"] for p in s["pantographs"]] == [1, 2]
-    for p in s["pantographs"]:
-        assert all(k in p for k in PANTOGRAPH_KEYS)
-        for k in PANTOGRAPH_KEYS:
-            if k not in ("index", "uplift_at_supports"):
-                assert math.isfinite(p[k]), k
-        assert len(p["uplift_at_supports"]) == 11  # 10 spans, boundary supports included
-        assert abs(p["mean_N"] - 143.0) < 0.5
-        assert p["contact_loss_pct"] == 0.0
-    assert s["verdict"] in ("pass", "fail")
-    assert (s["verdict"] == "fail") == (result.exit_code == 1)
+    s = read_summary(folder / "summary.json")  # the contract: every key there, of its type
+    assert s.analysis_section_m == [1100.0, 1650.0]  # middle 10 of 50 spans
+    assert s.filter.order == 6 and s.filter.zero_phase is True
+    assert [p.index for p in s.pantographs] == [1, 2]
+    for p in s.pantographs:
+        for k in METRICS:
+            assert math.isfinite(getattr(p, k)), k
+        assert len(p.uplift_at_supports) == 11  # 10 spans, boundary supports included
+        assert abs(p.mean_N - 143.0) < 0.5
+        assert p.contact_loss_pct == 0.0
+    assert s.verdict in ("pass", "fail")
+    assert (s.verdict == "fail") == (result.exit_code == 1)
     ts = read_timeseries(folder / "timeseries.h5")
     assert ts.contact_force_N.shape[0] == 2
     assert np.isfinite(ts.contact_force_N).all()

@@ -7,6 +7,7 @@ import types
 from pathlib import Path
 
 import pytest
+from summary_data import check_dict, summary_model
 from typer.testing import CliRunner
 
 from ocl_sim.assess.inputs import load_scenario
@@ -22,7 +23,7 @@ from ocl_sim.batch.envelope import validated_domains
 from ocl_sim.cli import app
 from ocl_sim.errors import ScenarioError
 from ocl_sim.paths import scenarios_dir
-from ocl_sim.spec.files import resolved_yaml
+from ocl_sim.spec.files import input_sha256, resolved_yaml
 
 
 def _facts(**kw):
@@ -145,10 +146,13 @@ def test_validated_folder_of_runs_and_certificate(tmp_path, monkeypatch):
     )
 
     # what follows the verification (tested in tests/unit/run/test_results_integrity.py): the
-    # verdict, the target and the scenario of a verified folder
+    # verdict, the target and the scenario of a verified folder; summary.json holds here only
+    # the keys that differ from summary_data's (the contract's Summary of scenario s)
     def verified(folder, series=True):
-        summary = json.loads((Path(folder) / "summary.json").read_text(encoding="utf-8"))
-        return types.SimpleNamespace(summary=summary)
+        edits = json.loads((Path(folder) / "summary.json").read_text(encoding="utf-8"))
+        edits.setdefault("input_sha256", input_sha256(b1))
+        checks = [check_dict(c["passed"]) for c in edits.pop("checks", [check_dict()])]
+        return types.SimpleNamespace(summary=summary_model(checks=checks, **edits))
 
     monkeypatch.setattr(envelope, "read_run_folder", verified)
     domains, notes = validated_domains(runs)

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from summary_data import pantograph_dict
 
 from ocl_sim.assess import advisories as adv
 from ocl_sim.assess import memory as mem
@@ -408,12 +409,9 @@ def short_prep(tmp_path_factory, short_scenario_factory):
 
 
 def _fake_result(uplift_mm: float) -> dict:
-    keys = ["mean_N", "std_N", "std_0_5_N", "std_5_20_N", "std_0_20_N", "max_N", "min_N"]
-    keys += ["stat_max_N", "stat_min_N", "skewness", "excess_kurtosis", "contact_loss_pct"]
-    keys += ["contact_point_range_mm", "max_uplift_support_mm"]
-    r = {k: 1.0 for k in keys} | {"index": 1, "contact_loss_pct": 0.0}
-    r["uplift_at_supports"] = [{"support": "uniform/5", "x_m": 220.0, "uplift_mm": uplift_mm}]
-    return r
+    # a whole pantographs entry: build_summary checks it against the results contract
+    ups = [{"support": "uniform/5", "x_m": 220.0, "uplift_mm": uplift_mm}]
+    return pantograph_dict(1, contact_loss_pct=0.0, uplift_at_supports=ups)
 
 
 @pytest.mark.parametrize(
@@ -422,9 +420,9 @@ def _fake_result(uplift_mm: float) -> dict:
 def test_summary_verdict_and_exit_status(short_prep, uplift_mm, verdict, code):
     loaded, prep = short_prep
     summary = build_summary(loaded, prep, [_fake_result(uplift_mm)], PASSED, [143.0], 1)
-    assert summary["verdict"] == summary["verdict_strict"] == verdict
-    assert summary["trustworthy"] is (verdict != "untrustworthy")
-    assert len(summary["untrustworthy_reasons"]) == (verdict == "untrustworthy")
+    assert summary.verdict == summary.verdict_strict == verdict
+    assert summary.trustworthy is (verdict != "untrustworthy")
+    assert len(summary.untrustworthy_reasons) == (verdict == "untrustworthy")
     result = RunResult(Path("."), summary, None, None, 1)
     assert result.exit_code == code
     text = report_text(summary)

@@ -7,6 +7,7 @@ import re
 from pathlib import Path
 
 import pytest
+from builders import SCENARIOS, line_of, located_errors
 from typer.testing import CliRunner
 
 from ocl_sim.batch.cases import cache_key
@@ -17,9 +18,7 @@ from ocl_sim.errors import ScenarioError
 from ocl_sim.spec.locations import format_loc
 from ocl_sim.spec.sweep import parse_field_path
 
-ROOT = Path(__file__).resolve().parents[3]
-BASE = ROOT / "scenarios" / "annexA_id1.yaml"
-LINE = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<col>\d+): (?P<path>\S+): (?P<msg>.+)$")
+BASE = SCENARIOS / "annexA_id1.yaml"
 HEADER = "# yaml-language-server: $schema=../../schemas/sweep.schema.json\n"
 runner = CliRunner()
 
@@ -32,18 +31,7 @@ def _write(tmp_path: Path, body: str, name: str = "study.yaml") -> Path:
 
 
 def _errors(path: Path) -> list[re.Match]:
-    with pytest.raises(ScenarioError) as info:
-        load_sweep(path)
-    matches = [LINE.match(line) for line in info.value.messages]
-    assert all(matches), info.value.messages
-    return matches
-
-
-def _line_of(path: Path, needle: str) -> int:
-    for number, line in enumerate(path.read_text().splitlines(), start=1):
-        if needle in line:
-            return number
-    raise AssertionError(needle)
+    return located_errors(load_sweep, path)
 
 
 @pytest.mark.parametrize(
@@ -132,7 +120,7 @@ def test_unknown_field_path_names_the_grid_entry(tmp_path):
     )
     (m,) = _errors(path)
     assert m["file"].endswith("study.yaml")
-    assert int(m["line"]) == _line_of(path, "sped_kmh")
+    assert int(m["line"]) == line_of(path, "sped_kmh")
     assert "sped_kmh" in m["msg"] and "speed_kmh" in m["msg"]  # what is expected
 
 
@@ -148,7 +136,7 @@ def test_unknown_field_path_names_the_grid_entry(tmp_path):
 def test_paths_that_are_not_in_the_base_scenario(tmp_path, entry, why):
     path = _write(tmp_path, f"sweep:\n  name: s\n  base: BASE\n  grid:\n    '{entry}': [1, 2]\n")
     (m,) = _errors(path)
-    assert int(m["line"]) == _line_of(path, f"'{entry}'")
+    assert int(m["line"]) == line_of(path, f"'{entry}'")
     assert why in m["msg"]
 
 
@@ -159,7 +147,7 @@ def test_bad_value_is_reported_at_its_line_in_the_sweep_file(tmp_path):
         "      - 250\n      - -10\n      - '300'\n",
     )
     errors = _errors(path)
-    assert {int(m["line"]) for m in errors} == {_line_of(path, "-10"), _line_of(path, "'300'")}
+    assert {int(m["line"]) for m in errors} == {line_of(path, "-10"), line_of(path, "'300'")}
     assert all(m["file"].endswith("study.yaml") for m in errors)
     assert all(m["path"] == "operation.speed_kmh" for m in errors)
 
@@ -174,7 +162,7 @@ def test_cross_field_problem_names_the_grid_entries_of_the_case(tmp_path):
         load_sweep(path)
     text = "\n".join(info.value.messages)
     assert "distance_m" in text
-    assert f"study.yaml:{_line_of(path, '[0, 200]')}" in text
+    assert f"study.yaml:{line_of(path, '[0, 200]')}" in text
 
 
 @pytest.mark.parametrize(
@@ -195,7 +183,7 @@ def test_cross_field_problem_names_the_grid_entries_of_the_case(tmp_path):
 def test_schema_errors_have_file_line_col(tmp_path, body, needle, msg):
     path = _write(tmp_path, "sweep:\n  name: s\n  base: BASE\n" + body)
     errors = _errors(path)
-    assert any(int(m["line"]) == _line_of(path, needle) and msg in m["msg"] for m in errors), [
+    assert any(int(m["line"]) == line_of(path, needle) and msg in m["msg"] for m in errors), [
         m.string for m in errors
     ]
 
@@ -210,7 +198,7 @@ def test_overlapping_paths_and_missing_base(tmp_path):
     assert "inside" in m["msg"]
     path = _write(tmp_path, "sweep:\n  name: s\n  base: nowhere.yaml\n  grid: {}\n")
     (m,) = _errors(path)
-    assert int(m["line"]) == _line_of(path, "nowhere") and "not found" in m["msg"]
+    assert int(m["line"]) == line_of(path, "nowhere") and "not found" in m["msg"]
 
 
 def test_cli_exit_2_for_bad_sweep_and_dry_run_lists_cases(tmp_path):
@@ -228,7 +216,7 @@ def test_cli_exit_2_for_bad_sweep_and_dry_run_lists_cases(tmp_path):
 
 
 def test_shipped_sweeps_validate_and_expand():
-    folder = ROOT / "scenarios" / "sweeps"
+    folder = SCENARIOS / "sweeps"
     files = sorted(folder.glob("*.yaml"))
     assert files
     result = runner.invoke(app, ["validate", str(folder)])
@@ -241,7 +229,8 @@ def test_shipped_sweeps_validate_and_expand():
 
 def test_complete_result_needs_every_file_and_a_verified_folder(tmp_path):
     """A cached case must be a real run folder: every file, and a manifest.json they match
-    (issue 13); hand-made files are not a result (a real one: tests/integration/test_sweep.py)."""
+    (docs/sweeps.md); hand-made files are not a result (a real one:
+    tests/integration/test_sweep.py)."""
     body = "sweep:\n  name: s\n  base: BASE\n  grid: {operation.speed_kmh: [250]}\n"
     case = load_sweep(_write(tmp_path, body)).cases[0]
     folder = tmp_path / "case"

@@ -25,8 +25,23 @@ ROWS = [
 ]
 
 
+def _layout(n_spans=4, droppers=ROWS, stitch_length_m=18.0):
+    """A tension length of 40 m spans, stitched (18 m) unless ``stitch_length_m`` is 0."""
+    return uniform_tension_length(
+        name="TL",
+        span_length_m=40.0,
+        n_spans=n_spans,
+        contact_wire_height_m=0.0,
+        encumbrance_m=1.6,
+        droppers=droppers,
+        stitch_length_m=stitch_length_m,
+    )
+
+
 @pytest.fixture
 def cat():
+    """Every component the assembly knows: stitch wires and their clamps, clamp masses at both
+    dropper ends and on the stitch, a steady-arm clamp, sprung messenger supports."""
     return CatenaryProperties(
         contact=WireProperties(27000.0, 1.07, 140.0),
         messenger=WireProperties(21000.0, 1.06, 70.0),
@@ -40,16 +55,7 @@ def cat():
 
 @pytest.fixture
 def model(cat):
-    tl = uniform_tension_length(
-        name="TL",
-        span_length_m=40.0,
-        n_spans=4,
-        contact_wire_height_m=0.0,
-        encumbrance_m=1.6,
-        droppers=ROWS,
-        stitch_length_m=18.0,
-    )
-    return build_model([tl], cat, max_element_length_m=0.5)
+    return build_model([_layout()], cat, max_element_length_m=0.5)
 
 
 def test_round_wire_bending_stiffness():
@@ -95,15 +101,7 @@ def test_messenger_tension_between_stitch_clamps(model, cat):
         inside |= np.abs(mid - s) < 9.0
     np.testing.assert_allclose(mw.element_tension_N[inside], 21000.0 - 3500.0)
     np.testing.assert_allclose(mw.element_tension_N[~inside], 21000.0)
-    tl = uniform_tension_length(
-        name="TL",
-        span_length_m=40.0,
-        n_spans=4,
-        contact_wire_height_m=0.0,
-        encumbrance_m=1.6,
-        droppers=ROWS,
-        stitch_length_m=18.0,
-    )
+    tl = _layout()
     off = build_model([tl], cat, max_element_length_m=0.5, stitch_tension_from_messenger=False)
     np.testing.assert_allclose(off.wires[1].element_tension_N, 21000.0)
 
@@ -134,14 +132,7 @@ def test_matrices(model):
 
 
 def test_lumped_mass_option(cat):
-    tl = uniform_tension_length(
-        name="TL",
-        span_length_m=40.0,
-        n_spans=3,
-        contact_wire_height_m=0.0,
-        encumbrance_m=1.6,
-        droppers=ROWS[1:2],
-    )
+    tl = _layout(n_spans=3, droppers=ROWS[1:2], stitch_length_m=0.0)
     m = build_model(
         [tl], replace(cat, stitch=None), max_element_length_m=0.5, mass_lumping="lumped"
     )
@@ -151,14 +142,7 @@ def test_lumped_mass_option(cat):
 
 
 def test_dropper_stiffness_from_EA_follows_the_length(cat):
-    tl = uniform_tension_length(
-        name="TL",
-        span_length_m=40.0,
-        n_spans=3,
-        contact_wire_height_m=0.0,
-        encumbrance_m=1.6,
-        droppers=ROWS[1:2],
-    )
+    tl = _layout(n_spans=3, droppers=ROWS[1:2], stitch_length_m=0.0)
     ea_cat = replace(
         cat,
         stitch=None,

@@ -1,17 +1,14 @@
 """compile_model on the shipped scenarios: the scenario language maps onto the model."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
+from builders import SCENARIOS
 
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.errors import ModelError
 from ocl_sim.model.compile import UNIFORM_TENSION_LENGTH, compile_model, dropper_rows
 from ocl_sim.solve.equilibrium import solve_equilibrium
 from ocl_sim.spec.catenary import DropperTableSpec
-
-SCENARIOS = Path(__file__).resolve().parents[3] / "scenarios"
 
 
 def _load(name):

@@ -1,20 +1,17 @@
 """Modelling options for the sensitivity study (ocl_sim.model.options; docs/validation.md)."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
+from builders import SCENARIOS
 
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.model.compile import equivalent_radius_m
 from ocl_sim.run.prepare import prepare
 
-ROOT = Path(__file__).resolve().parents[3]
-
 
 @pytest.fixture(scope="module")
 def stitched():
-    sc = load_scenario(ROOT / "scenarios" / "annexA_id3.yaml").scenario
+    sc = load_scenario(SCENARIOS / "annexA_id3.yaml").scenario
     return sc, prepare(sc).equilibrium
 
 

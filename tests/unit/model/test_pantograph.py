@@ -1,10 +1,9 @@
 """Lumped pantograph chains: matrices, statics and force laws (EN 50318:2018, A.3, Fig. A.4)."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 import yaml
+from builders import COMPONENTS
 
 from ocl_sim.model.pantograph import (
     connection_matrix,
@@ -22,7 +21,7 @@ from ocl_sim.model.pantograph_laws import (
 )
 from ocl_sim.spec.pantograph import PantographSpec
 
-PANTOGRAPHS = Path(__file__).resolve().parents[3] / "scenarios" / "components" / "pantographs"
+PANTOGRAPHS = COMPONENTS / "pantographs"
 G_M_S2 = 9.81
 
 
@@ -157,7 +156,7 @@ def test_static_displacements_leave_roof_spring_unloaded(name):
 
 
 def test_roof_spring_offset_shifts_the_mean_by_k_times_offset():
-    # design notes §4: with the 160 N/m roof spring a mean offset of the lowest stage of a few
+    # with the 160 N/m roof spring a mean offset of the lowest stage of a few
     # centimetres from the spring's neutral position moves the mean contact force by newtons
     spec = _load("annexA_ac.yaml")
     F_u = uplift_force_for_mean(spec, 143.0)

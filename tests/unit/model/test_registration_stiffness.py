@@ -53,7 +53,7 @@ def test_horizontal_arm_is_a_pendulum():
 
 
 def test_the_old_rule_understates_an_inclined_arm():
-    """H·cos α/L (the rule before issue 12) is below the tangent for every α ≠ 0."""
+    """H·cos α/L (the model's earlier rule) is below the tangent for every α ≠ 0."""
     H, L, k_y = 320.0, 1.2, 800.0
     for a in np.radians([2.0, 5.0, 10.0, 20.0]):
         assert H * np.cos(a) / L < registration_stiffness_N_m(H, L, a, k_y)

@@ -4,12 +4,13 @@ a 2-span analysis section (seconds instead of minutes)."""
 from pathlib import Path
 
 import pytest
+from builders import short_scenario_text
 
 
 @pytest.fixture(scope="session")
-def short_scenario_file(tmp_path_factory, short_scenario_factory) -> Path:
+def short_scenario_file(tmp_path_factory) -> Path:
     path = tmp_path_factory.mktemp("scenario") / "short_id1.yaml"
-    path.write_text(short_scenario_factory(), encoding="utf-8")
+    path.write_text(short_scenario_text(), encoding="utf-8")
     return path
 
 

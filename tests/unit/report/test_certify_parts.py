@@ -5,6 +5,7 @@ import re
 
 import numpy as np
 import pytest
+from summary_data import pantograph_dict, summary_model
 
 from ocl_sim.assess.validity import coverage
 from ocl_sim.batch import certify
@@ -193,13 +194,11 @@ def test_entry_fields_of_a_static_check_and_of_a_run():
     assert (f["checks_total"], f["checks_passed"], f["checks_passed_strict"]) == (2, 1, 1)
     assert f["failed"] == ["elasticity at 10.25 m: 0.3 vs 0.25 (±10 %)"]
     assert f["key_figures"]["max_abs_deviation"]["elasticity"] == pytest.approx(0.05)
-    summary = {
-        "verdict": "fail",
-        "verdict_strict": "fail",
-        "input_sha256": "ab" * 32,
-        "filter": {"cutoff_Hz": 20.0},
-        "pantographs": [dict(_case("x", "line_test", True)["key_figures"][0], index=1)],
-        "checks": [
+    figures = dict(_case("x", "line_test", True)["key_figures"][0])
+    del figures["pantograph"]
+    summary = summary_model(
+        pantographs=[pantograph_dict(1, **figures)],
+        checks=[
             {
                 "quantity": "mean_force_N",
                 "pantograph": 1,
@@ -223,7 +222,7 @@ def test_entry_fields_of_a_static_check_and_of_a_run():
                 "passed_strict": False,
             },
         ],
-    }
+    )
     r = run_entry_fields(summary)
     assert r["table"] == "11.4, Table A.6" and r["verdict_strict"] == "fail"
     assert (r["checks_total"], r["checks_passed"], r["checks_passed_strict"]) == (2, 1, 0)
@@ -231,7 +230,8 @@ def test_entry_fields_of_a_static_check_and_of_a_run():
     assert r["passed_only_at_printed_precision"][0].startswith(
         "mean_force_N pantograph 1: 168.90 shows as 169,"
     )
-    assert r["key_figures"][0]["pantograph"] == 1 and r["filter"] == {"cutoff_Hz": 20.0}
+    assert r["key_figures"][0] == {"pantograph": 1, **figures, "contact_loss_unfiltered_pct": 1.5}
+    assert r["filter"] == summary.filter.model_dump() and r["filter"]["cutoff_Hz"] == 20.0
 
 
 def test_certificate_json_writes_non_finite_numbers_as_null():

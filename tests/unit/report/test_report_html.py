@@ -1,10 +1,14 @@
 """report.html of a run: the sections of issue 6, self-contained, hashes, filter, citations."""
 
+import json
 import re
 
 import pytest
 
-from ocl_sim.results.summary import read_summary
+from ocl_sim.results.contract import Summary
+
+#: Keys of summary.json that follow from the checks (derived by the contract where absent).
+DERIVED = ("checks_total", "checks_passed", "checks_passed_strict", "verdict_strict")
 
 
 @pytest.fixture(scope="module")
@@ -14,7 +18,17 @@ def html(short_run) -> str:
 
 @pytest.fixture(scope="module")
 def summary(short_run) -> dict:
-    return read_summary(short_run.folder / "summary.json")
+    """The run's summary.json as plain data, to edit (Summary.model_validate to render)."""
+    return json.loads((short_run.folder / "summary.json").read_text(encoding="utf-8"))
+
+
+def _with_checks(summary: dict, checks: list[dict]) -> Summary:
+    """``summary`` with other checks: counts and verdicts derived again (the contract refuses
+    counts that do not follow from the checks)."""
+    d = {k: v for k, v in summary.items() if k not in DERIVED}
+    passed = [c["passed"] for c in checks]
+    verdict = "none" if not passed else "pass" if all(passed) else "fail"
+    return Summary.model_validate({**d, "checks": checks, "verdict": verdict})
 
 
 def test_written_in_the_run_folder_beside_the_results(short_run):
@@ -117,7 +131,7 @@ def _min_force_passing_only_when_rounded(summary):
 
 def test_a_check_passing_only_at_printed_precision_is_marked(short_run, summary):
     checks = _min_force_passing_only_when_rounded(summary)
-    html, block = _checks_block(short_run, {**summary, "checks": checks})
+    html, block = _checks_block(short_run, _with_checks(summary, checks))
     assert 'class="rounded"' in block and "†" in block
     assert "passes only at the printed precision" in block
     assert "86.32 shown as 86" in block
@@ -133,8 +147,7 @@ def test_an_older_summary_without_the_strict_keys_renders(short_run, summary):
     checks = _min_force_passing_only_when_rounded(summary)
     for c in checks:
         del c["shown"], c["passed_strict"]
-    old = {k: v for k, v in summary.items() if not k.startswith(("checks_", "verdict_strict"))}
-    html, block = _checks_block(short_run, {**old, "checks": checks})
+    html, block = _checks_block(short_run, _with_checks(summary, checks))
     assert block.count(">PASS<") + block.count(">FAIL<") == 2 * len(checks)
     row = next(r for r in block.split("<tr") if "86.32" in r)
     assert "<td>86</td>" in row and '<td class="rounded">FAIL</td>' in row
@@ -171,7 +184,7 @@ def test_a_run_without_checks_is_not_assessed(short_run, short_scenario_factory,
     path = tmp_path / "short_lt.yaml"
     path.write_text(text, encoding="utf-8")
     scenario = load_scenario(path).scenario
-    summary = {**short_run.summary, "checks": [], "verdict": "none"}
+    summary = _with_checks(short_run.summary.model_dump(mode="json"), [])
     ctx = report_context(summary, short_run.series, scenario, compile_model(scenario))
     html = environment().get_template("report.html").render(**ctx)
     assert "VERDICT: NOT ASSESSED" in html and 'class="verdict none"' in html

@@ -2,6 +2,7 @@
 :func:`ocl_sim.post.bands.amplitude_spectrum`, tested in tests/unit/post/test_bands.py)."""
 
 import numpy as np
+from summary_data import check_dict
 
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.report import identity
@@ -9,6 +10,7 @@ from ocl_sim.report import run as report
 from ocl_sim.report.figures import decimate
 from ocl_sim.report.static import static_for_report
 from ocl_sim.report.templating import number
+from ocl_sim.results.contract import Check
 
 
 def test_decimation_keeps_the_peaks():
@@ -22,10 +24,15 @@ def test_decimation_keeps_the_peaks():
     assert np.all(np.diff(xs) >= 0)
 
 
+def _limits(quantity: str, lower: float, upper: float) -> str:
+    check = Check.model_validate(check_dict(quantity=quantity, lower=lower, upper=upper))
+    return report.limits_text(check)
+
+
 def test_limits_text():
-    assert report._limits({"quantity": "sigma_N", "lower": 31.9, "upper": 34.8}) == "31.9 to 34.8"
-    assert report._limits({"quantity": "contact_loss_pct", "lower": 0.0, "upper": 0.0}) == "≤ 0"
-    assert report._limits({"quantity": "mean_force_N", "lower": 143, "upper": 143}) == "143"
+    assert _limits("sigma_N", 31.9, 34.8) == "31.9 to 34.8"
+    assert _limits("contact_loss_pct", 0.0, 0.0) == "≤ 0"
+    assert _limits("mean_force_N", 143.0, 143.0) == "143"
 
 
 def test_tool_identity():

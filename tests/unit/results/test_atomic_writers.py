@@ -19,7 +19,7 @@ ctx = multiprocessing.get_context("fork")
 
 
 def _writer(final: str, me: int, exchange: bool, start, errors) -> None:
-    atomic._EXCHANGE = exchange
+    atomic.USE_EXCHANGE = exchange
     start.wait()
     try:
         for n in range(ROUNDS):
@@ -53,7 +53,7 @@ def _complete(final: Path) -> str:
 
 @pytest.mark.parametrize("exchange", [True, False], ids=["renameat2-exchange", "rename-aside"])
 def test_many_concurrent_writers_never_crash_and_leave_a_complete_result(tmp_path, exchange):
-    if exchange and atomic._renameat2 is None:
+    if exchange and atomic.renameat2 is None:
         pytest.fail("renameat2 is missing: the exchange path cannot be tested here")
     final = tmp_path / "case"
     start, stop = ctx.Barrier(WRITERS), ctx.Event()
@@ -93,7 +93,7 @@ def test_the_old_check_then_rename_swap_was_the_race(tmp_path, monkeypatch):
     the second writer's rename aside finds nothing and crashed; now it retries."""
     with atomic_folder(tmp_path / "case") as work:
         (work / "x").write_text("first")
-    monkeypatch.setattr(atomic, "_EXCHANGE", False)
+    monkeypatch.setattr(atomic, "USE_EXCHANGE", False)
     real_rename = os.rename
     calls = []
 

@@ -21,15 +21,18 @@ from ocl_sim.results.contract import (
     Check,
     CheckCounts,
     FilterInfo,
+    PantographResult,
     SolverSettings,
     Summary,
     printed_decimals,
 )
+from ocl_sim.results.summary import PANTOGRAPH_KEYS, SUMMARY_KEYS
 from ocl_sim.run.run import run_scenario
 from ocl_sim.spec.analysis import FilterSpec
 from ocl_sim.spec.kinds import KINDS, schema_filename
 from ocl_sim.spec.schema_export import SCHEMAS, schema_text, write_schemas
 from ocl_sim.spec.solver import SolverSpec
+from ocl_sim.spec.sweep import METRICS
 
 ROOT = Path(__file__).resolve().parents[3]
 SCHEMA_FILE = ROOT / "schemas" / "summary.schema.json"
@@ -126,9 +129,24 @@ def test_a_real_summary_validates_and_round_trips(schema, run_text, run_data, tm
     assert summary.verdict == verdict(run_data["checks"]) == run_data["verdict"]
 
 
-def test_the_writer_can_switch_to_the_model(run_result, run_text):
-    # the dict build_summary makes validates as it is, and to_json writes write_summary's bytes
-    assert Summary.model_validate(run_result.summary).to_json() == run_text
+def test_the_run_writes_the_model(run_result, run_text):
+    # build_summary makes a Summary; write_summary writes its to_json(), byte for byte
+    assert isinstance(run_result.summary, Summary)
+    assert run_result.summary.to_json() == run_text
+    assert Summary.model_validate_json(run_text) == run_result.summary
+
+
+def test_the_sweep_metrics_are_result_fields():
+    # summary.csv's p<i>.<metric> columns: the same values and order as before the contract,
+    # each a number of PantographResult (read by attribute)
+    pinned = "mean_N std_N std_0_5_N std_5_20_N std_0_20_N max_N min_N stat_max_N stat_min_N "
+    pinned += "skewness excess_kurtosis contact_loss_pct contact_loss_unfiltered_pct "
+    pinned += "contact_point_range_mm max_uplift_support_mm"
+    assert METRICS == tuple(pinned.split())
+    fields = PantographResult.model_fields
+    assert all(fields[m].annotation == fields["mean_N"].annotation for m in METRICS)
+    assert SUMMARY_KEYS == tuple(Summary.model_fields)
+    assert PANTOGRAPH_KEYS == tuple(fields)
 
 
 def test_labels_and_nan(schema, run_data):

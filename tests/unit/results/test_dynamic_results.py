@@ -4,7 +4,11 @@ import json
 
 import numpy as np
 import pytest
+from pydantic import ValidationError
+from summary_data import summary_dict
 
+from ocl_sim.errors import ScenarioError
+from ocl_sim.results.contract import Summary
 from ocl_sim.results.summary import PANTOGRAPH_KEYS, SUMMARY_KEYS, read_summary, write_summary
 from ocl_sim.results.timeseries import TimeSeries, read_timeseries, write_timeseries
 
@@ -69,25 +73,27 @@ def test_timeseries_units_are_attributes(tmp_path):
         assert f.attrs["format_version"] == 1
 
 
-def _summary():
-    p = {k: 1.0 for k in PANTOGRAPH_KEYS}
-    p.update(index=1, uplift_at_supports=[{"support": "uniform/2", "x_m": 55.0, "uplift_mm": 40.0}])
-    p["skewness"] = float("nan")
-    s = {k: None for k in SUMMARY_KEYS}
-    s.update(scenario="x", pantographs=[p], checks=[], verdict="none")
-    return s
-
-
 def test_summary_round_trip_writes_nan_as_null(tmp_path):
-    path = write_summary(_summary(), tmp_path / "summary.json")
-    data = read_summary(path)
-    assert list(data)[: len(SUMMARY_KEYS)] == list(SUMMARY_KEYS)
+    d = summary_dict()
+    d["pantographs"][0]["skewness"] = float("nan")
+    summary = Summary.model_validate(d)
+    path = write_summary(summary, tmp_path / "summary.json")
+    text = path.read_text(encoding="utf-8")
+    assert text == summary.to_json()
+    data = json.loads(text)  # strict JSON
+    assert list(data) == list(SUMMARY_KEYS)  # in the order of the contract's fields
+    assert list(data["pantographs"][0]) == list(PANTOGRAPH_KEYS)
     assert data["pantographs"][0]["skewness"] is None
-    json.loads(path.read_text())  # strict JSON
+    back = read_summary(path)
+    assert back == summary and back.pantographs[0].skewness is None
 
 
 def test_summary_missing_key_is_refused(tmp_path):
-    s = _summary()
-    del s["pantographs"][0]["std_5_20_N"]
-    with pytest.raises(ValueError, match="std_5_20_N"):
-        write_summary(s, tmp_path / "summary.json")
+    d = summary_dict()
+    del d["pantographs"][0]["std_5_20_N"]
+    with pytest.raises(ValidationError, match="std_5_20_N"):
+        Summary.model_validate(d)
+    path = tmp_path / "summary.json"
+    path.write_text(json.dumps(d), encoding="utf-8")
+    with pytest.raises(ScenarioError, match=r"pantographs\[0\]\.std_5_20_N: Field required"):
+        read_summary(path)

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from summary_data import summary_model
 
 from ocl_sim.assess.checks import (
     REFERENCE_KEYS,
@@ -192,15 +193,8 @@ def test_report_text_shows_both_comparisons(id1):
     res = _id1_mid_results()
     res[0]["min_N"] = 86.32
     checks = assess(res, sc)
-    summary = {
-        "scenario": "x",
-        "speed_kmh": 275.0,
-        "analysis_section_m": [0.0, 1.0],
-        "filter": {"note": "f"},
-        "pantographs": [],
-        "checks": checks,
-        "verdict": verdict(checks),
-    }
+    summary = summary_model(checks=checks)
+    assert summary.verdict == verdict(checks)
     text = report_text(summary)
     row = next(line for line in text.splitlines() if line.startswith("min_force_N"))
     assert "86.32" in row and "86 " in row and "pass     FAIL" in row
@@ -297,12 +291,7 @@ def test_ocl_run_prints_both_counts_when_they_differ(id1, monkeypatch, tmp_path)
     res = _id1_mid_results()
     res[0]["min_N"] = 86.32
     checks = assess(res, sc)
-    summary = {
-        "scenario": sc.name,
-        "checks": checks,
-        "verdict": verdict(checks),
-        "run": {"advisories": []},
-    }
+    summary = summary_model(checks=checks, scenario=sc.name)
     fake = SimpleNamespace(summary=summary, folder=tmp_path / sc.name, exit_code=0)
     monkeypatch.setattr("ocl_sim.batch.commands.run_scenario", lambda *a, **k: fake)
     r = CliRunner().invoke(app, ["run", "-q", str(SCENARIOS / "annexA_id1.yaml")])

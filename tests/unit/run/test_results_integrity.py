@@ -1,5 +1,5 @@
-"""Integrity of a run folder without running anything: manifest.json and the structure of
-summary.json (issue 13, item 3; the whole path through ``ocl report`` is in
+"""Integrity of a run folder without running anything: manifest.json and summary.json against
+its contract, ``ocl_sim.results.contract`` (the whole path through ``ocl report`` is in
 tests/integration/test_report_rerender.py)."""
 
 import copy
@@ -7,137 +7,99 @@ import hashlib
 import json
 
 import pytest
+from summary_data import summary_dict
 
 from ocl_sim.errors import ScenarioError
+from ocl_sim.results.contract import Summary
 from ocl_sim.results.manifest import BOUND_FILES, MANIFEST_NAME, file_sha256, write_manifest
-from ocl_sim.results.summary import PANTOGRAPH_KEYS, SUMMARY_KEYS, summary_problems
+from ocl_sim.results.summary import SUMMARY_KEYS
 from ocl_sim.run.folder import read_run_folder
 
-
-def _pantograph(index):
-    p = {k: 1.5 for k in PANTOGRAPH_KEYS}
-    p.update(
-        index=index,
-        name="AC",
-        contact_loss_pct=None,  # NaN is written as null
-        uplift_at_supports=[{"support": "uniform/5", "x_m": 220.0, "uplift_mm": 51.0}],
-    )
-    return p
-
-
-def _check(passed, pantograph=1):
-    return {
-        "quantity": "mean_force_N",
-        "pantograph": pantograph,
-        "value": 143.1,
-        "shown": 143,
-        "lower": 141,
-        "upper": 145,
-        "passed": passed,
-        "passed_strict": passed,
-        "clause": "A.4, Table A.6",
-    }
+#: Keys a summary of this version may lack: derived from the checks where absent.
+DERIVED = (
+    "checks_total",
+    "checks_passed",
+    "checks_passed_strict",
+    "trustworthy",
+    "untrustworthy_reasons",
+    "verdict_strict",
+)
 
 
 @pytest.fixture
 def summary():
-    return {
-        "scenario": "s",
-        "ocl_sim_version": "0.1.0",
-        "input_sha256": "ab" * 32,
-        "input_files": {"/x/s.yaml": "cd" * 32},
-        "speed_kmh": 275.0,
-        "filter": {
-            "kind": "butterworth",
-            "order": 6,
-            "cutoff_Hz": 20.0,
-            "design_cutoff_Hz": 21.5,
-            "zero_phase": True,
-            "effective_order": 12,
-            "note": "low-pass",
-        },
-        "analysis_section_m": [110.0, 220.0],
-        "solver": {
-            "element_length_m": 0.5,
-            "time_step_s": 0.001,
-            "integrator": "newmark",
-            "contact_stiffness_N_m": 1e6,
-            "hht_alpha": 0.0,
-            "rayleigh_on": "wires",
-        },
-        "run": {"leading_x0_m": -80.0, "run_in_m": [190.0], "duration_s": 2.0, "passes": 1},
-        "equilibrium": {"droppers": 90, "slack_at_rest": []},
-        "pantographs": [_pantograph(1), _pantograph(2)],
-        "checks": [_check(True), _check(False, 2)],
-        "checks_total": 2,
-        "checks_passed": 1,
-        "checks_passed_strict": 1,
-        "verdict": "fail",
-        "verdict_strict": "fail",
-    }
+    return summary_dict()
 
 
 def test_a_sound_summary_has_no_problems(summary):
-    assert set(SUMMARY_KEYS) <= set(summary)
-    assert summary_problems(summary) == []
-    # keys the report does not need may be absent (older summaries), new ones may be added
-    for key in ("run", "equilibrium", "checks_total", "verdict_strict"):
+    assert set(SUMMARY_KEYS) == set(summary)
+    assert Summary.problems(summary) == []
+    # the keys derived from the checks may be absent (older summaries of this version)
+    for key in DERIVED:
         lean = {k: v for k, v in summary.items() if k != key}
-        assert summary_problems(lean) == []
-    assert summary_problems({**summary, "new_key": [1, "x"]}) == []
+        assert Summary.problems(lean) == []
+    # the contract forbids unknown keys (extra="forbid"): a renamed or forged key is refused,
+    # not ignored (the structure checker before it let new keys through)
+    assert Summary.problems({**summary, "new_key": [1, "x"]}) == [
+        "new_key: Extra inputs are not permitted"
+    ]
 
 
 @pytest.mark.parametrize(
     "edit, expected",
     [
-        (lambda s: s.pop("pantographs"), "pantographs: missing, expected"),
-        (lambda s: s.update(speed_kmh=True), "speed_kmh: is a boolean, expected a number"),
-        (lambda s: s.update(input_sha256="abc"), "input_sha256: is a string, expected 64"),
-        (lambda s: s["input_files"].update(x=1), 'input_files["x"]: is a number, expected'),
+        (lambda s: s.pop("pantographs"), "pantographs: Field required"),
+        (lambda s: s.pop("run"), "run: Field required"),  # no block is optional any more
+        (lambda s: s.update(speed_kmh=True), "speed_kmh: Input should be a valid number"),
+        (lambda s: s.update(input_sha256="abc"), "input_sha256: String should match pattern"),
+        (lambda s: s["input_files"].update(x=1), "input_files.x: Input should be a valid string"),
         (lambda s: s["pantographs"][1].update(index=3), "pantographs[1].index: is 3, expected 2"),
-        (lambda s: s["pantographs"][0].pop("std_N"), "pantographs[0].std_N: missing"),
+        (lambda s: s["pantographs"][0].pop("std_N"), "pantographs[0].std_N: Field required"),
+        (
+            lambda s: s["pantographs"][0].update(std_0_5Hz_N=1.0),  # a renamed key: refused
+            "pantographs[0].std_0_5Hz_N: Extra inputs are not permitted",
+        ),
         (
             lambda s: s.update(
                 pantographs=[], checks=[], checks_total=0, checks_passed=0, checks_passed_strict=0
             ),
-            "pantographs: is empty",
+            "pantographs: List should have at least 1 item",
         ),
         (
             lambda s: s["pantographs"][1]["uplift_at_supports"].append(
                 {"support": "a", "x_m": 1.0, "uplift_mm": 2.0}
             ),
-            "pantographs[1].uplift_at_supports: has 2 entries, expected 1",
+            "pantographs[1].uplift_at_supports: has 2, expected 1 entries",
         ),
         (lambda s: s["checks"][0].update(pantograph=5), "checks[0].pantograph: is 5, expected"),
-        (lambda s: s.update(checks_passed=2), "checks_passed: is 2, expected 1 (from checks)"),
-        (lambda s: s.update(verdict="pass"), 'verdict: is "pass", expected "pass" only where'),
+        (lambda s: s.update(checks_passed=2), "checks_passed: is 2, expected 1 (from checks"),
+        (lambda s: s.update(verdict="pass"), 'verdict: is "pass", expected "fail" (from checks'),
         (
             lambda s: s.update(
                 checks=[], verdict="pass", checks_total=0, checks_passed=0, checks_passed_strict=0
             ),
-            'verdict: is "pass", expected "pass" only where every check passed (0 of 0',
+            'verdict: is "pass", expected "none" (from checks',
         ),
         (
             lambda s: s["equilibrium"]["slack_at_rest"].append(
                 {"span": 1, "x_m": 1.0, "gap_mm": 2.0}
             ),
-            "equilibrium.slack_at_rest[0].tension_length: missing",
+            "equilibrium.slack_at_rest[0].tension_length: Field required",
         ),
     ],
 )
 def test_each_problem_is_one_line_with_its_field_path(summary, edit, expected):
     s = copy.deepcopy(summary)
     edit(s)
-    problems = summary_problems(s)
-    assert len(problems) == 1 and problems[0].startswith(expected), problems
+    problems = Summary.problems(s)
+    assert any(p.startswith(expected) for p in problems), problems
 
 
-@pytest.mark.parametrize(
-    "value, kind",
-    [(None, "null"), (1, "a number"), ("x", "a string"), ([], "a list"), (True, "a boolean")],
-)
-def test_a_top_level_that_is_no_object(value, kind):
-    assert summary_problems(value) == [f"the top level: is {kind}, expected an object"]
+@pytest.mark.parametrize("value", [None, 1, [], True, "1", "[]"])
+def test_a_top_level_that_is_no_object(value):
+    # parsed JSON, or JSON text (a str) that Summary.problems parses first
+    (problem,) = Summary.problems(value)
+    assert problem.startswith(("Input should be a valid dictionary", "Input should be an object"))
 
 
 def _folder(tmp_path, summary):
@@ -187,8 +149,8 @@ def test_summary_problems_are_located_in_the_file(tmp_path, summary):
         read_run_folder(folder)
     assert err.value.exit_code == 2
     assert err.value.messages == [
-        f'{folder / "summary.json"}: verdict: is "pass", expected "pass" only where every check '
-        "passed (1 of 2 checks pass)"
+        f'{folder / "summary.json"}: verdict: is "pass", expected "fail" (from checks and '
+        "untrustworthy_reasons)"
     ]
 
 

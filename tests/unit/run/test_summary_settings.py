@@ -8,7 +8,7 @@ import pytest
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.paths import scenarios_dir
 from ocl_sim.run.prepare import prepare
-from ocl_sim.run.summary import build_summary, solver_summary
+from ocl_sim.run.summary import solver_summary
 from ocl_sim.solve.settings import DynamicSettings
 
 
@@ -22,18 +22,18 @@ def test_summary_reports_the_overridden_settings(id1):
     kc, dt = 4.0 * sc.solver.contact_stiffness_N_m, 0.5 * sc.solver.time_step_s
     prep = prepare(sc, contact_stiffness_N_m=kc, time_step_s=dt)
     assert prep.settings.contact_stiffness_N_m == kc and prep.settings.time_step_s == dt
-    solver = build_summary(id1, prep, [], [], [143.0], 1)["solver"]
-    assert solver["contact_stiffness_N_m"] == kc != sc.solver.contact_stiffness_N_m
-    assert solver["time_step_s"] == dt != sc.solver.time_step_s
-    assert solver["element_length_m"] == sc.solver.element_length_m  # the mesh: no override
+    solver = solver_summary(prep)
+    assert solver.contact_stiffness_N_m == kc != sc.solver.contact_stiffness_N_m
+    assert solver.time_step_s == dt != sc.solver.time_step_s
+    assert solver.element_length_m == sc.solver.element_length_m  # the mesh: no override
 
 
 def test_summary_without_overrides_reports_the_scenario(id1):
     sc = id1.scenario
-    solver = build_summary(id1, prepare(sc), [], [], [143.0], 1)["solver"]
-    assert solver["contact_stiffness_N_m"] == sc.solver.contact_stiffness_N_m
-    assert solver["time_step_s"] == sc.solver.time_step_s
-    assert solver["integrator"] == sc.solver.integrator
+    solver = solver_summary(prepare(sc))
+    assert solver.contact_stiffness_N_m == sc.solver.contact_stiffness_N_m
+    assert solver.time_step_s == sc.solver.time_step_s
+    assert solver.integrator == sc.solver.integrator
 
 
 @pytest.mark.parametrize(
@@ -51,4 +51,4 @@ def test_integrator_follows_the_settings(integrator, alpha, expected):
     solver = SimpleNamespace(integrator=integrator, element_length_m=0.5)
     prep = SimpleNamespace(settings=settings, scenario=SimpleNamespace(solver=solver))
     out = solver_summary(prep)
-    assert out["integrator"] == expected and out["hht_alpha"] == alpha
+    assert out.integrator == expected and out.hht_alpha == alpha

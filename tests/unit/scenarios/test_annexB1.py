@@ -19,13 +19,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from builders import COMPONENTS, SCENARIOS
 
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.errors import ScenarioError
 
-ROOT = Path(__file__).resolve().parents[3]
-SCENARIO = ROOT / "scenarios" / "annexB1.yaml"
-CATENARY = ROOT / "scenarios" / "components" / "catenaries" / "annexB1_line.yaml"
+SCENARIO = SCENARIOS / "annexB1.yaml"
+CATENARY = COMPONENTS / "catenaries" / "annexB1_line.yaml"
 INCLUDED = (
     "annexB1.yaml",
     "components/catenaries/annexB1_line.yaml",
@@ -671,7 +671,7 @@ def _copy_scenario(tmp_path: Path) -> Path:
     for rel in INCLUDED:
         target = tmp_path / "scenarios" / rel
         target.parent.mkdir(parents=True, exist_ok=True)
-        shutil.copyfile(ROOT / "scenarios" / rel, target)
+        shutil.copyfile(SCENARIOS / rel, target)
     return tmp_path / "scenarios"
 
 

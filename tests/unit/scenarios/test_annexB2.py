@@ -21,14 +21,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from builders import COMPONENTS, SCENARIOS
 
 import ocl_sim
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.errors import ScenarioError
 
-ROOT = Path(__file__).resolve().parents[3]
-SCENARIO = ROOT / "scenarios" / "annexB2.yaml"
-CATENARY = ROOT / "scenarios" / "components" / "catenaries" / "annexB2_line.yaml"
+SCENARIO = SCENARIOS / "annexB2.yaml"
+CATENARY = COMPONENTS / "catenaries" / "annexB2_line.yaml"
 STANDARD = Path(ocl_sim.__file__).resolve().parent / "standards" / "en50318_2018.yaml"
 INCLUDED = (
     "annexB2.yaml",
@@ -507,7 +507,7 @@ def _copy(tmp_path: Path) -> Path:
     for rel in INCLUDED:
         dst = tmp_path / rel
         dst.parent.mkdir(parents=True, exist_ok=True)
-        shutil.copy(ROOT / "scenarios" / rel, dst)
+        shutil.copy(SCENARIOS / rel, dst)
     return tmp_path / "annexB2.yaml"
 
 

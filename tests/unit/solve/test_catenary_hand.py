@@ -8,6 +8,7 @@ Richardson-extrapolated, ``2·q(h/2) − q(h)``; the remainder is O(h²).
 
 import numpy as np
 import pytest
+from builders import catenary, single_span
 
 from ocl_sim.model.assemble import build_model
 from ocl_sim.model.geometry import DropperRow
@@ -25,11 +26,11 @@ REL = 1e-5  # O(h²) remainder of the extrapolation, measured ≈ 1e-6
 
 
 @pytest.fixture
-def one_dropper(make_catenary, make_single_span):
+def one_dropper():
     """The line solved on two meshes, h and h/2."""
-    cat = make_catenary(T_cw=T_C, T_mw=T_M, m_cw=M_C, m_mw=M_M, k_dropper=K_D, clamps=False)
+    cat = catenary(T_cw=T_C, T_mw=T_M, m_cw=M_C, m_mw=M_M, k_dropper=K_D, clamps=False)
     row = DropperRow(x_m=A, presag_m=P)
-    layout = make_single_span(SPAN, [row], cw_height=H_C, encumbrance=ENC)
+    layout = single_span(SPAN, [row], cw_height=H_C, encumbrance=ENC)
     out = []
     for h in (H_COARSE, H_COARSE / 2):
         model = build_model([layout], cat, max_element_length_m=h)

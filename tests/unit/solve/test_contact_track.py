@@ -1,15 +1,9 @@
 """Contact geometry: which wires each pantograph touches and where (ocl_sim.solve.contact)."""
 
 import numpy as np
+from builders import catenary
 
 from ocl_sim.model.assemble import build_model
-from ocl_sim.model.components import (
-    CatenaryProperties,
-    DropperProperties,
-    MessengerSupportProperties,
-    SteadyArmProperties,
-    WireProperties,
-)
 from ocl_sim.model.geometry import DropperRow, SupportLayout, TensionLengthLayout, expand_span
 from ocl_sim.solve.contact import contact_track, contact_wires, penalty_force_N
 
@@ -25,13 +19,8 @@ def _tl(name, xs, n_cw=1):
 
 
 def _cat(n_cw=1):
-    return CatenaryProperties(
-        contact=WireProperties(20000.0, 1.0, 100.0),
-        messenger=WireProperties(15000.0, 1.0, 50.0),
-        dropper=DropperProperties(stiffness_tension_N_m=1e5),
-        steady_arm=SteadyArmProperties(1.0, 0.5),
-        messenger_support=MessengerSupportProperties(),
-        n_contact_wires=n_cw,
+    return catenary(
+        m_cw=1.0, EI_cw=100.0, EI_mw=50.0, clamps=False, arm_length_m=1.0, arm_kg_m=0.5, n_cw=n_cw
     )
 
 

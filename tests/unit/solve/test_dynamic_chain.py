@@ -2,33 +2,16 @@
 
 import numpy as np
 import pytest
+from builders import bare_span
 
-from ocl_sim.model.assemble import build_model
-from ocl_sim.model.components import (
-    CatenaryProperties,
-    DropperProperties,
-    MessengerSupportProperties,
-    SteadyArmProperties,
-    WireProperties,
-)
-from ocl_sim.model.geometry import SupportLayout, TensionLengthLayout, expand_span
 from ocl_sim.model.pantograph import BumpStop
 from ocl_sim.solve.dynamic import simulate
 from ocl_sim.solve.settings import DynamicSettings, PantographInput
 
 
 def _rigid_line_with_step(step_m, step_x=10.0, length=150.0):
-    cat = CatenaryProperties(
-        contact=WireProperties(1e10, 1.35, 0.0),
-        messenger=WireProperties(15000.0, 1.0, 0.0),
-        dropper=DropperProperties(stiffness_tension_N_m=1e5),
-        steady_arm=SteadyArmProperties(1.2, 0.73),
-        messenger_support=MessengerSupportProperties(),
-        n_contact_wires=1,
-    )
-    a, b = SupportLayout(0.0, 0.0, 1.2), SupportLayout(length, 0.0, 1.2)
-    tl = TensionLengthLayout(name="TL", supports=(a, b), spans=(expand_span(a, b, []),))
-    model = build_model([tl], cat, max_element_length_m=0.25)
+    """A practically rigid contact wire (10 GN) with a step of ``step_m`` at ``step_x``."""
+    model = bare_span(length, 0.25, T_cw=1e10, m_cw=1.35, clamps=False)
     cw = next(w for w in model.wires if w.role == "contact")
     w0 = np.zeros(model.n_dof)
     w0[cw.dof_w[cw.x_m >= step_x]] = step_m

@@ -1,4 +1,4 @@
-"""Physics of the dynamic solver against closed forms (design notes §4, issue 4 item 6).
+"""Physics of the dynamic solver against closed forms (docs/dynamic.md, "Physics tests").
 
 * a constant force moving along a tensioned string: the analytic series of ``002_…`` eq. (3.8);
 * the front of its wave travels at ``c = √(T/ρA)``;
@@ -8,25 +8,15 @@
 * the contact law and the slack droppers hold exactly at the end of every step (no lag).
 """
 
+import warnings
+from dataclasses import replace
+
 import numpy as np
 import pytest
+from builders import bare_span, catenary, simple_layout, simple_line
 
 from ocl_sim.errors import SolverError
 from ocl_sim.model.assemble import build_model
-from ocl_sim.model.components import (
-    CatenaryProperties,
-    DropperProperties,
-    MessengerSupportProperties,
-    SteadyArmProperties,
-    WireProperties,
-)
-from ocl_sim.model.geometry import (
-    DropperRow,
-    SupportLayout,
-    TensionLengthLayout,
-    expand_span,
-    uniform_tension_length,
-)
 from ocl_sim.solve.dynamic import simulate
 from ocl_sim.solve.equilibrium import solve_equilibrium
 from ocl_sim.solve.line_system import LineSystem
@@ -34,27 +24,6 @@ from ocl_sim.solve.settings import DynamicSettings, PantographInput
 
 T_N, MASS_KG_M, SPAN_M = 20000.0, 1.35, 100.0
 C_M_S = np.sqrt(T_N / MASS_KG_M)
-
-
-def _catenary(*, T_cw, m_cw, EI_cw=0.0, T_mw=15000.0, m_mw=1.0, k_dropper=1e5, clamps=True):
-    return CatenaryProperties(
-        contact=WireProperties(T_cw, m_cw, EI_cw),
-        messenger=WireProperties(T_mw, m_mw, 0.0),
-        dropper=DropperProperties(
-            stiffness_tension_N_m=k_dropper,
-            mass_per_length_kg_m=0.12 if clamps else 0.0,
-            clamp_messenger_kg=0.2 if clamps else 0.0,
-            clamp_contact_kg=0.16 if clamps else 0.0,
-        ),
-        steady_arm=SteadyArmProperties(1.2, 0.73),
-        messenger_support=MessengerSupportProperties(),
-        n_contact_wires=1,
-    )
-
-
-def _span(length_m):
-    a, b = SupportLayout(0.0, 0.0, 1.2), SupportLayout(length_m, 0.0, 1.2)
-    return TensionLengthLayout(name="TL", supports=(a, b), spans=(expand_span(a, b, []),))
 
 
 def _undamped(dt, kc=50_000.0, **kw):
@@ -68,8 +37,7 @@ def _undamped(dt, kc=50_000.0, **kw):
 
 
 def _string_model(*, T=T_N, length=SPAN_M, h=0.5):
-    cat = _catenary(T_cw=T, m_cw=MASS_KG_M, clamps=False)
-    return build_model([_span(length)], cat, max_element_length_m=h)
+    return bare_span(length, h, T_cw=T, m_cw=MASS_KG_M, clamps=False)
 
 
 def _series_3_8(x, t, F, v, c=C_M_S, m=MASS_KG_M, length=SPAN_M, n_terms=400):
@@ -80,14 +48,13 @@ def _series_3_8(x, t, F, v, c=C_M_S, m=MASS_KG_M, length=SPAN_M, n_terms=400):
     return 2 * F * length / (m * np.pi**2 * (c**2 - v**2)) * (terms / n**2).sum(axis=0)
 
 
-@pytest.fixture(scope="module")
-def moving_force():
-    """A 100 N force (a light, soft pantograph head) crossing a 100 m string at c/2."""
+def _moving_force(probes_x_m, **settings):
+    """A 100 N force (a light, soft pantograph head) crossing a 100 m string at c/2, the
+    string's uplift probed at ``probes_x_m``; ``settings`` go to :func:`_undamped`."""
     model = _string_model()
     F, v, dt = 100.0, 0.5 * C_M_S, 2.5e-4
     head = PantographInput("force", np.array([[0.01]]), np.zeros((1, 1)), np.zeros((1, 1)), F, 0.0)
     cw = next(i for i, w in enumerate(model.wires) if w.role == "contact")
-    probes = [(f"x{x:g}", cw, x) for x in (25.0, 50.0, 75.0)]
     sim = simulate(
         model,
         np.zeros(0),
@@ -95,10 +62,15 @@ def moving_force():
         [head],
         v,
         0.97 * SPAN_M / v,
-        _undamped(dt),
-        probes=probes,
+        _undamped(dt, **settings),
+        probes=[(f"x{x:g}", cw, x) for x in probes_x_m],
     )
     return sim, F, v
+
+
+@pytest.fixture(scope="module")
+def moving_force():
+    return _moving_force((25.0, 50.0, 75.0))
 
 
 def test_moving_force_on_a_string_matches_eq_3_8(moving_force):
@@ -153,7 +125,7 @@ def test_undamped_sdof_on_a_rigid_line():
     assert np.abs(z - with_period_error).max() < 0.3 * np.abs(z - exact).max() + 0.005 * step
 
 
-def test_energy_balance_of_the_undamped_linear_system(simple_line):
+def test_energy_balance_of_the_undamped_linear_system():
     """Average acceleration conserves the discrete energy: ΔE = Δu·(f₀ + f₁)/2 in every step."""
     model = simple_line(n_spans=5, h=0.5)
     eq = solve_equilibrium(model)
@@ -188,34 +160,32 @@ def test_energy_balance_of_the_undamped_linear_system(simple_line):
     assert worst < 1e-9 * scale
 
 
+def _soft_line():
+    """Six 55 m spans of a soft line (15 kN / 12 kN), in its equilibrium."""
+    cat = catenary(T_cw=15000.0, T_mw=12000.0, m_cw=1.35, m_mw=1.08, EI_cw=180.0, arm_kg_m=0.73)
+    return solve_equilibrium(build_model([simple_layout(6)], cat, max_element_length_m=0.5))
+
+
+def _light_pantograph():
+    """A light three-mass pantograph pressed up with 25 N, starting at x = 30 m."""
+    Mp = np.diag([4.0, 9.0, 6.0])
+    Kp = np.array([[7000.0, -7000.0, 0.0], [-7000.0, 22500.0, -15500.0], [0.0, -15500.0, 15660.0]])
+    Cp = np.array([[45.0, -45.0, 0.0], [-45.0, 45.1, -0.1], [0.0, -0.1, 100.1]])
+    return PantographInput("light", Mp, Cp, Kp, 25.0, 30.0)
+
+
 @pytest.fixture(scope="module")
 def losing_contact():
     """A light pantograph pressed with 25 N at 300 km/h on a soft line: it loses contact and
     lifts the line enough to slacken droppers."""
-    xs = [4.5, 10.25, 16.0, 21.75, 27.5, 33.25, 39.0, 44.75, 50.5]
-    presag = [0.0, 0.024, 0.041, 0.052, 0.055, 0.052, 0.041, 0.024, 0.0]
-    tl = uniform_tension_length(
-        name="TL",
-        span_length_m=55.0,
-        n_spans=6,
-        contact_wire_height_m=0.0,
-        encumbrance_m=1.2,
-        droppers=[DropperRow(x_m=x, presag_m=p) for x, p in zip(xs, presag, strict=True)],
-    )
-    cat = _catenary(T_cw=15000.0, T_mw=12000.0, m_cw=1.35, m_mw=1.08, EI_cw=180.0)
-    model = build_model([tl], cat, max_element_length_m=0.5)
-    eq = solve_equilibrium(model)
-    Mp = np.diag([4.0, 9.0, 6.0])
-    Kp = np.array([[7000.0, -7000.0, 0.0], [-7000.0, 22500.0, -15500.0], [0.0, -15500.0, 15660.0]])
-    Cp = np.array([[45.0, -45.0, 0.0], [-45.0, 45.1, -0.1], [0.0, -0.1, 100.1]])
-    pant = PantographInput("light", Mp, Cp, Kp, 25.0, 30.0)
+    eq = _soft_line()
     cw = next(i for i, w in enumerate(eq.model.wires) if w.role == "contact")
     settings = DynamicSettings(1e-3, 50_000.0, 0.0125, 1e-4)
     sim = simulate(
         eq.model,
         eq.dropper_tension_N,
         eq.w_m,
-        [pant],
+        [_light_pantograph()],
         300 / 3.6,
         3.2,
         settings,
@@ -257,20 +227,7 @@ def test_start_off_the_line_is_a_solver_error():
 def test_hht_follows_eq_3_8_and_damps_a_coarsely_resolved_oscillation():
     """HHT-α (α = −0.1): the string still follows eq. 3.8 (its low modes are barely damped),
     while an oscillation resolved with ωΔt = 0.5 decays (average acceleration keeps it)."""
-    model = _string_model()
-    F, v, dt = 100.0, 0.5 * C_M_S, 2.5e-4
-    head = PantographInput("force", np.array([[0.01]]), np.zeros((1, 1)), np.zeros((1, 1)), F, 0.0)
-    cw = next(i for i, w in enumerate(model.wires) if w.role == "contact")
-    sim = simulate(
-        model,
-        np.zeros(0),
-        np.zeros(model.n_dof),
-        [head],
-        v,
-        0.97 * SPAN_M / v,
-        _undamped(dt, hht_alpha=-0.1),
-        probes=[("mid", cw, 50.0)],
-    )
+    sim, F, v = _moving_force((50.0,), hht_alpha=-0.1)
     s = sim.series
     exact = _series_3_8(50.0, s.time_s, F, v)
     assert np.abs(s.probe_displacement_m[0] - exact).max() < 0.02 * np.abs(exact).max()
@@ -304,34 +261,16 @@ def _hht_spectral_radius(alpha, omega_dt):
 def test_droppers_as_stiff_in_compression_never_go_slack():
     """``solver.dropper_slack: false`` (k_compression = k_tension): the same light pantograph
     that slackens droppers on tension-only droppers leaves every dropper linear."""
-    import warnings
-    from dataclasses import replace
-
-    xs = [4.5, 10.25, 16.0, 21.75, 27.5, 33.25, 39.0, 44.75, 50.5]
-    presag = [0.0, 0.024, 0.041, 0.052, 0.055, 0.052, 0.041, 0.024, 0.0]
-    tl = uniform_tension_length(
-        name="TL",
-        span_length_m=55.0,
-        n_spans=6,
-        contact_wire_height_m=0.0,
-        encumbrance_m=1.2,
-        droppers=[DropperRow(x_m=x, presag_m=p) for x, p in zip(xs, presag, strict=True)],
-    )
-    cat = _catenary(T_cw=15000.0, T_mw=12000.0, m_cw=1.35, m_mw=1.08, EI_cw=180.0)
-    eq = solve_equilibrium(build_model([tl], cat, max_element_length_m=0.5))
+    eq = _soft_line()
     d = eq.model.droppers
     taut = replace(eq.model, droppers=replace(d, stiffness_compression_N_m=d.stiffness_tension_N_m))
-    Mp = np.diag([4.0, 9.0, 6.0])
-    Kp = np.array([[7000.0, -7000.0, 0.0], [-7000.0, 22500.0, -15500.0], [0.0, -15500.0, 15660.0]])
-    Cp = np.array([[45.0, -45.0, 0.0], [-45.0, 45.1, -0.1], [0.0, -0.1, 100.1]])
-    pant = PantographInput("light", Mp, Cp, Kp, 25.0, 30.0)
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # no division by a zero compliance
         sim = simulate(
             taut,
             eq.dropper_tension_N,
             eq.w_m,
-            [pant],
+            [_light_pantograph()],
             300 / 3.6,
             3.2,
             DynamicSettings(1e-3, 50_000.0, 0.0125, 1e-4),

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from builders import simple_line
 
 from ocl_sim.solve.elasticity import PerturbationSolver
 from ocl_sim.solve.equilibrium import solve_equilibrium
@@ -23,7 +24,7 @@ def _middle(model):
     return tl, i, tl.span_start_m[i]
 
 
-def test_woodbury_equals_refactorised_solve(simple_line):
+def test_woodbury_equals_refactorised_solve():
     model = simple_line()
     eq, solver = _solver(model)
     tl, _, x0 = _middle(eq.model)
@@ -47,7 +48,7 @@ def test_woodbury_equals_refactorised_solve(simple_line):
     assert np.all(np.delete(tension, S) >= 0)
 
 
-def test_dropper_near_a_large_uplift_goes_slack(simple_line):
+def test_dropper_near_a_large_uplift_goes_slack():
     eq, solver = _solver(simple_line())
     tl, ispan, x0 = _middle(eq.model)
     d = eq.model.droppers
@@ -61,7 +62,7 @@ def test_dropper_near_a_large_uplift_goes_slack(simple_line):
     assert big.elasticity_mm_N > small.elasticity_mm_N
 
 
-def test_elasticity_is_symmetric_in_a_symmetric_span(simple_line):
+def test_elasticity_is_symmetric_in_a_symmetric_span():
     eq, solver = _solver(simple_line(n_spans=7))
     tl, _, x0 = _middle(eq.model)
     cw = tl.contact_wires[0]
@@ -71,7 +72,7 @@ def test_elasticity_is_symmetric_in_a_symmetric_span(simple_line):
     np.testing.assert_allclose(left, right, rtol=1e-9)
 
 
-def test_halving_the_elements_changes_the_elasticity_by_less_than_one_percent(simple_line):
+def test_halving_the_elements_changes_the_elasticity_by_less_than_one_percent():
     values = []
     for h in (0.5, 0.25):
         eq, solver = _solver(simple_line(h=h))
@@ -84,7 +85,7 @@ def test_halving_the_elements_changes_the_elasticity_by_less_than_one_percent(si
     assert np.max(np.abs(coarse / fine - 1)) < 0.01
 
 
-def test_force_for_a_given_uplift(simple_line):
+def test_force_for_a_given_uplift():
     """Table B.46: the force that lifts the point by 100 mm."""
     eq, solver = _solver(simple_line())
     tl, _, x0 = _middle(eq.model)
@@ -99,7 +100,7 @@ def test_force_for_a_given_uplift(simple_line):
         solver.uplift([(cw, x0)], force_N=200.0, uplift_m=0.1)
 
 
-def test_registration_stiffness_of_the_steady_arm(simple_line):
+def test_registration_stiffness_of_the_steady_arm():
     """A spring k to ground at the load point alone would give 1/(1/c + k) exactly; the arms
     at the other supports stiffen the line a little more (they are far: well below 0.1 %)."""
     eq0, s0 = _solver(simple_line())

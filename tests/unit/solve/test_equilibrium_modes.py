@@ -4,6 +4,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from builders import catenary, simple_line, single_span
 
 from ocl_sim.model.assemble import build_model
 from ocl_sim.model.components import MessengerSupportProperties, WireProperties
@@ -35,8 +36,8 @@ def _layout(rows):
 
 
 @pytest.fixture
-def stitched(make_catenary):
-    cat = make_catenary(EI_cw=140.0, EI_mw=60.0)
+def stitched():
+    cat = catenary(EI_cw=140.0, EI_mw=60.0)
     return replace(cat, stitch=WireProperties(3500.0, 0.31, 10.0), stitch_clamp_mass_kg=0.38)
 
 
@@ -123,7 +124,7 @@ def test_dropper_lengths_mode_reproduces_the_design(stitched):
         )
 
 
-def test_sprung_messenger_support_sits_at_its_design_height(make_catenary, simple_line):
+def test_sprung_messenger_support_sits_at_its_design_height():
     support = MessengerSupportProperties("spring_damper", 5.0e5, 1.0e3)
     model = simple_line(support=support)
     eq = solve_equilibrium(model)
@@ -133,13 +134,13 @@ def test_sprung_messenger_support_sits_at_its_design_height(make_catenary, simpl
     assert np.all(ms.is_spring) and np.all(ms.stiffness_N_m == 5.0e5)
 
 
-def test_dropper_mass_follows_the_computed_lengths(simple_line):
+def test_dropper_mass_follows_the_computed_lengths():
     eq = solve_equilibrium(simple_line())
     np.testing.assert_allclose(eq.model.dropper_mass_length_m, eq.dropper_length_m, atol=1e-9)
 
 
-def test_missing_design_heights_are_reported(make_catenary, make_single_span):
-    layout = make_single_span(30.0, [DropperRow(x_m=10.0, length_m=1.0)])
-    model = build_model([layout], make_catenary(), max_element_length_m=0.5)
+def test_missing_design_heights_are_reported():
+    layout = single_span(30.0, [DropperRow(x_m=10.0, length_m=1.0)])
+    model = build_model([layout], catenary(), max_element_length_m=0.5)
     with pytest.raises(ValueError, match="contact-wire height"):
         solve_equilibrium(model)

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from builders import SIMPLE_SPAN_M, simple_catenary, simple_layout
 
 from ocl_sim.model.assemble import build_model
 from ocl_sim.model.geometry import (
@@ -29,21 +30,19 @@ LONGER_M = 0.050  # the dropper made 50 mm longer than the design needs
 
 
 @pytest.fixture
-def lines(make_catenary, make_simple_layout):
+def lines():
     """Design line, and the same line from its own dropper lengths with one dropper longer."""
-    layout = make_simple_layout(N_SPANS)
-    cat = make_catenary(
-        T_cw=22000.0, T_mw=16000.0, m_cw=1.35, m_mw=1.08, EI_cw=180.0, EI_mw=80.0, k_dropper=2e5
-    )
+    layout = simple_layout(N_SPANS)
+    cat = simple_catenary(k_dropper=2e5)
     design = solve_equilibrium(build_model([layout], cat, max_element_length_m=0.5))
     d = design.model.droppers
-    target = int(np.flatnonzero((d.span == 2) & np.isclose(d.x_m, 2 * 55.0 + 27.5))[0])
+    target = int(np.flatnonzero((d.span == 2) & np.isclose(d.x_m, 2 * SIMPLE_SPAN_M + 27.5))[0])
 
     def from_lengths(extra):
         spans = []
         for s in range(N_SPANS):
             idx = np.flatnonzero(d.span == s)
-            x0 = 55.0 * s
+            x0 = SIMPLE_SPAN_M * s
             rows = [
                 DropperRow(x_m=float(d.x_m[i] - x0), length_m=float(design.dropper_length_m[i]))
                 for i in idx
@@ -171,11 +170,12 @@ def test_summary_lists_the_droppers_slack_at_rest(lines):
     from ocl_sim.run.summary import equilibrium_summary
 
     _, taut, eq, i = lines
-    assert equilibrium_summary(taut) == {"droppers": taut.model.droppers.count, "slack_at_rest": []}
+    at_rest = equilibrium_summary(taut)
+    assert (at_rest.droppers, at_rest.slack_at_rest) == (taut.model.droppers.count, [])
     s = equilibrium_summary(eq)
-    assert s["droppers"] == eq.model.droppers.count
-    (entry,) = s["slack_at_rest"]
-    assert entry["tension_length"] == "TL"
-    assert entry["span"] == 3  # 1-based: the middle of five spans
-    assert entry["x_m"] == pytest.approx(2 * 55.0 + 27.5)
-    assert entry["gap_mm"] == pytest.approx(1e3 * eq.dropper_gap_m[i])
+    assert s.droppers == eq.model.droppers.count
+    (entry,) = s.slack_at_rest
+    assert entry.tension_length == "TL"
+    assert entry.span == 3  # 1-based: the middle of five spans
+    assert entry.x_m == pytest.approx(2 * SIMPLE_SPAN_M + 27.5)
+    assert entry.gap_mm == pytest.approx(1e3 * eq.dropper_gap_m[i])

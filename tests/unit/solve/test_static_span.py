@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+from builders import catenary, simple_line
 
 from ocl_sim.model.assemble import build_model
 from ocl_sim.model.geometry import DropperRow, uniform_tension_length
@@ -12,7 +13,7 @@ from ocl_sim.solve.equilibrium import solve_equilibrium
 from ocl_sim.solve.static import span_statics
 
 
-def test_points_and_curve(simple_line):
+def test_points_and_curve():
     model = simple_line()
     res = span_statics(model, "TL", [3], force_N=200.0)
     kinds = [p.kind for p in res.points]
@@ -34,7 +35,7 @@ def test_points_and_curve(simple_line):
     assert all(p.force_N == 200.0 for p in res.points)
 
 
-def test_several_spans_are_one_stretch(simple_line):
+def test_several_spans_are_one_stretch():
     res = span_statics(simple_line(), "TL", [2, 3], force_N=200.0)
     assert res.length_m == pytest.approx(110.0)
     assert len(res.points) == 22
@@ -44,7 +45,7 @@ def test_several_spans_are_one_stretch(simple_line):
 
 
 @pytest.fixture
-def twin(make_catenary):
+def twin():
     xs = [
         3.5,
         7.0,
@@ -70,7 +71,7 @@ def twin(make_catenary):
         encumbrance_m=1.65,
         droppers=rows,
     )
-    cat = make_catenary(
+    cat = catenary(
         T_cw=14850.0, T_mw=13000.0, m_cw=1.07, m_mw=0.88, EI_cw=130.0, EI_mw=70.0, n_cw=2
     )
     return build_model([tl], cat, max_element_length_m=0.5)

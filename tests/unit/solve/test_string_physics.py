@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 import scipy.linalg
+from builders import bare_span
 
-from ocl_sim.model.assemble import build_model
 from ocl_sim.solve.elasticity import PerturbationSolver
 from ocl_sim.solve.equilibrium import solve_equilibrium
 from ocl_sim.solve.static import wire_height_m
@@ -13,16 +13,15 @@ G = 9.80665
 L_SPAN = 50.0
 
 
-def _string(make_catenary, make_single_span, h, *, EI=0.0, T=20000.0, m=1.2):
+def _string(h, *, EI=0.0, T=20000.0, m=1.2):
     """One span, no droppers: contact and messenger wires are two separate strings."""
-    cat = make_catenary(T_cw=T, m_cw=m, EI_cw=EI, EI_mw=EI)
-    return build_model([make_single_span(L_SPAN, [])], cat, max_element_length_m=h)
+    return bare_span(L_SPAN, h, T_cw=T, m_cw=m, EI_cw=EI, EI_mw=EI)
 
 
-def test_wave_speed_of_a_tensioned_string(make_catenary, make_single_span):
-    """f_n = n·c/(2L) with c = √(T/ρA) (design notes §4)."""
+def test_wave_speed_of_a_tensioned_string():
+    """f_n = n·c/(2L) with c = √(T/ρA): the eigenfrequencies of a string fixed at both ends."""
     T, m = 20000.0, 1.2
-    model = _string(make_catenary, make_single_span, 1.0, T=T, m=m)
+    model = _string(1.0, T=T, m=m)
     cw = model.wires[0]
     dofs = np.concatenate([cw.dof_w[1:-1], cw.dof_theta])  # ends pinned
     K = model.K.toarray()[np.ix_(dofs, dofs)]
@@ -35,10 +34,10 @@ def test_wave_speed_of_a_tensioned_string(make_catenary, make_single_span):
 
 
 @pytest.mark.parametrize("h", [0.5, 2.0])
-def test_static_sag_of_a_string(make_catenary, make_single_span, h):
+def test_static_sag_of_a_string(h):
     """w(x) = −q·x(L−x)/(2T): a quadratic, inside the cubic trial space, so exact."""
     T, m = 20000.0, 1.2
-    model = _string(make_catenary, make_single_span, h, T=T, m=m)
+    model = _string(h, T=T, m=m)
     eq = solve_equilibrium(model)
     x = np.linspace(0.0, L_SPAN, 37)
     q = m * G
@@ -46,7 +45,7 @@ def test_static_sag_of_a_string(make_catenary, make_single_span, h):
     np.testing.assert_allclose(sag, -q * x * (L_SPAN - x) / (2 * T), atol=1e-12)
 
 
-def test_static_sag_of_a_tensioned_beam(make_catenary, make_single_span):
+def test_static_sag_of_a_tensioned_beam():
     """EI·w'''' − T·w'' = −q, pinned: string sag + (qEI/T²)(1 − cosh k(x−L/2)/cosh(kL/2)).
 
     The bending correction is a boundary layer of width 1/k = √(EI/T); cubic elements converge
@@ -58,7 +57,7 @@ def test_static_sag_of_a_tensioned_beam(make_catenary, make_single_span):
     k = np.sqrt(T / EI)
     errors = []
     for h in (0.2, 0.1, 0.05):
-        model = _string(make_catenary, make_single_span, h, EI=EI, T=T, m=m)
+        model = _string(h, EI=EI, T=T, m=m)
         eq = solve_equilibrium(model)
         cw = eq.model.wires[0]
         x = cw.x_m
@@ -71,12 +70,12 @@ def test_static_sag_of_a_tensioned_beam(make_catenary, make_single_span):
 
 
 @pytest.mark.parametrize("x", [5.0, 12.5, 25.0, 41.0])
-def test_point_elasticity_of_a_string(make_catenary, make_single_span, x):
+def test_point_elasticity_of_a_string(x):
     """e = x(L−x)/(T·L). The C¹ cubic space cannot make the kink under the load, so the
     Galerkin compliance is below the exact one by the energy of the best fit of the kink; the
     Hermite interpolant with the mean slope at the load bounds that by h/(15·T)."""
     T, h = 20000.0, 0.5
-    model = _string(make_catenary, make_single_span, h, T=T)
+    model = _string(h, T=T)
     eq = solve_equilibrium(model)
     solver = PerturbationSolver(eq.model, eq.dropper_tension_N)
     up = solver.uplift([(0, x)], force_N=200.0)

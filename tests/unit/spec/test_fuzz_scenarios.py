@@ -5,6 +5,7 @@ import re
 from pathlib import Path
 
 import yaml
+from builders import SCENARIOS
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -12,8 +13,7 @@ from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.errors import ScenarioError
 from ocl_sim.spec.files import resolved_dict
 
-ROOT = Path(__file__).resolve().parents[3]
-BASES = [load_scenario(p).scenario for p in sorted((ROOT / "scenarios").glob("annexA_id*.yaml"))]
+BASES = [load_scenario(p).scenario for p in sorted(SCENARIOS.glob("annexA_id*.yaml"))]
 LINE = re.compile(r"^[^:]+:\d+:\d+: (\S+|\S*\[\".*\"\]\S*): .+$")
 
 junk = st.one_of(

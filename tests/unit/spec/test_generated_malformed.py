@@ -31,9 +31,8 @@ from typing import Any
 
 import annotated_types
 import pytest
-import typer.main
-import typer.testing
 import yaml
+from builders import COMPONENTS, SCENARIOS
 from pydantic import BaseModel
 from typer.testing import CliRunner
 
@@ -41,9 +40,7 @@ from ocl_sim.cli import app
 from ocl_sim.spec import budget, includes, loader, locations
 from ocl_sim.spec.kinds import KINDS, kind_of_file
 
-ROOT = Path(__file__).resolve().parents[3]
-LIBRARY = ROOT / "scenarios"
-SOURCES = sorted(LIBRARY.glob("*.yaml")) + sorted((LIBRARY / "components").rglob("*.yaml"))
+SOURCES = sorted(SCENARIOS.glob("*.yaml")) + sorted(COMPONENTS.rglob("*.yaml"))
 CASE_SECONDS = 2.0
 """Time bound of one case (in-process `ocl validate`; the slowest shipped file takes ~0.05 s)."""
 LINE = re.compile(
@@ -208,7 +205,7 @@ class Case:
 
 
 def _relative(source: Path) -> Path:
-    return source.relative_to(LIBRARY)
+    return source.relative_to(SCENARIOS)
 
 
 def _header(text: str) -> str:
@@ -543,8 +540,8 @@ def _component(kind: str) -> Path:
     return next(p for p in SOURCES if "components" in p.parts and kind in p.parts)
 
 
-SCENARIO = LIBRARY / "annexA_id1.yaml"
-CATENARY = LIBRARY / "components" / "catenaries" / "annexA_ac_simple.yaml"
+SCENARIO = SCENARIOS / "annexA_id1.yaml"
+CATENARY = COMPONENTS / "catenaries" / "annexA_ac_simple.yaml"
 
 
 def _scenario_with(include: str, extra: Callable[[Path], None] | None = None, name: str = "x"):
@@ -643,7 +640,7 @@ def include_cases() -> list[Case]:
         text = CATENARY.read_text().replace("tension_N: 22000", "tension_N: true")
         (folder / "bad_value.yaml").write_text(text)
 
-    shipped = LIBRARY / "components" / "catenaries" / "annexA_ac_simple.yaml"
+    shipped = COMPONENTS / "catenaries" / "annexA_ac_simple.yaml"
     add("relative_ok", "components/catenaries/annexA_ac_simple.yaml", 0)
     add("dot_segments_ok", "components/../components/catenaries/./annexA_ac_simple.yaml", 0)
     add("shipped_absolute_ok", str(shipped), 0)
@@ -702,10 +699,10 @@ def include_cases() -> list[Case]:
 
 #: The first file of each kind gets every structural mutation.
 _FULL_STRUCTURE = {
-    LIBRARY / "annexA_id1.yaml",
-    LIBRARY / "components" / "catenaries" / "annexA_ac_simple.yaml",
-    LIBRARY / "components" / "pantographs" / "annexA_ac.yaml",
-    LIBRARY / "components" / "solver" / "default.yaml",
+    SCENARIOS / "annexA_id1.yaml",
+    COMPONENTS / "catenaries" / "annexA_ac_simple.yaml",
+    COMPONENTS / "pantographs" / "annexA_ac.yaml",
+    COMPONENTS / "solver" / "default.yaml",
 }
 CASES = [
     case
@@ -720,22 +717,12 @@ def test_enough_cases_are_generated():
     assert len({c.id for c in CASES}) == len(CASES)
 
 
-@pytest.fixture(scope="module", autouse=True)
-def _command_built_once():
-    """Build the click command of `ocl` once: typer rebuilds it on every invoke (~20 ms)."""
-    command = typer.main.get_command(app)
-    saved = typer.testing._get_command
-    typer.testing._get_command = lambda _app: command
-    yield
-    typer.testing._get_command = saved
-
-
 @pytest.fixture(scope="module")
 def library(tmp_path_factory) -> Path:
     """A copy of the shipped library: each case writes its file(s) next to the originals."""
     root = tmp_path_factory.mktemp("malformed")
     folder = root / "scenarios"
-    shutil.copytree(LIBRARY, folder)
+    shutil.copytree(SCENARIOS, folder)
     return folder
 
 

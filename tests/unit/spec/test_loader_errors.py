@@ -5,36 +5,23 @@ import subprocess
 import sys
 from pathlib import Path
 
-import pytest
+from builders import ERROR_LINE, line_of, located_errors
 from typer.testing import CliRunner
 
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.cli import app
-from ocl_sim.errors import ScenarioError
 
 runner = CliRunner()
-LINE = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<col>\d+): (?P<path>\S+): (?P<msg>.+)$")
 
 
 def _errors(path: Path) -> list[re.Match]:
-    with pytest.raises(ScenarioError) as info:
-        load_scenario(path)
-    matches = [LINE.match(line) for line in info.value.messages]
-    assert all(matches), info.value.messages
-    return matches
+    return located_errors(load_scenario, path)
 
 
 def _replace(path: Path, old: str, new: str) -> None:
     text = path.read_text()
     assert old in text, f"{old!r} not in {path}"
     path.write_text(text.replace(old, new, 1))
-
-
-def _line_of(path: Path, needle: str) -> int:
-    for number, line in enumerate(path.read_text().splitlines(), start=1):
-        if needle in line:
-            return number
-    raise AssertionError(needle)
 
 
 def test_yaml_syntax_error_names_file_and_line(scenario_copy):
@@ -50,7 +37,7 @@ def test_unknown_key_points_at_the_key(scenario_copy):
     _replace(path, "  speed_kmh: 275", "  speed_kmh: 275\n  sped_kmh: 275")
     (m,) = _errors(path)
     assert m["path"] == "operation.sped_kmh"
-    assert int(m["line"]) == _line_of(path, "sped_kmh")
+    assert int(m["line"]) == line_of(path, "sped_kmh")
     assert "unknown key" in m["msg"]
 
 
@@ -61,7 +48,7 @@ def test_wrong_type_in_included_component_names_the_component(scenario_copy):
     (m,) = _errors(path)
     assert m["file"].endswith("annexA_ac_simple.yaml")
     assert m["path"] == "catenary.wires.contact.tension_N"
-    assert int(m["line"]) == _line_of(comp, '"22 kN"')
+    assert int(m["line"]) == line_of(comp, '"22 kN"')
     assert "valid number" in m["msg"]
 
 
@@ -87,7 +74,7 @@ def test_missing_include(scenario_copy):
     (m,) = _errors(path)
     assert m["path"] == "catenary.include"
     assert "not found" in m["msg"]
-    assert int(m["line"]) == _line_of(path, "no_such_line.yaml")
+    assert int(m["line"]) == line_of(path, "no_such_line.yaml")
 
 
 def test_include_cycle(scenario_copy):
@@ -143,7 +130,7 @@ def test_cli_exit_2_one_line_per_error_and_nothing_written(scenario_copy, tmp_pa
     result = runner.invoke(app, ["validate", str(path)])
     assert result.exit_code == 2
     lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1 and LINE.match(lines[0])
+    assert len(lines) == 1 and ERROR_LINE.match(lines[0])
     assert "Traceback" not in result.output
     assert sorted(p.name for p in tmp_path.rglob("*")) == before
 
@@ -159,4 +146,4 @@ def test_real_process_prints_no_traceback(scenario_copy):
     )
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr
-    assert LINE.match(proc.stderr.strip().splitlines()[0])
+    assert ERROR_LINE.match(proc.stderr.strip().splitlines()[0])

@@ -1,4 +1,5 @@
-"""The loader's bounds (issue 13): each reproducer is a located error, fast, never a traceback."""
+"""The loader's bounds (ocl_sim/spec/budget.py): each reproducer is a located error, fast, never
+a traceback."""
 
 import os
 import re
@@ -6,15 +7,12 @@ import time
 from pathlib import Path
 
 import pytest
+from builders import COMPONENTS, ERROR_LINE, SCENARIOS, short_scenario_text
 
 from ocl_sim.assess.inputs import load_scenario, validate_file
 from ocl_sim.errors import ScenarioError
 from ocl_sim.spec import budget, includes, reading, safe_yaml
 from ocl_sim.spec.loader import load_document
-
-LINE = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<col>\d+): (?P<path>\S+): (?P<msg>.+)$")
-ROOT = Path(__file__).resolve().parents[3]
-SHIPPED = ROOT / "scenarios"
 
 
 def _error(path: Path, seconds: float = 2.0) -> re.Match:
@@ -23,7 +21,7 @@ def _error(path: Path, seconds: float = 2.0) -> re.Match:
         load_document(path)
     assert time.perf_counter() - start < seconds
     (line,) = info.value.messages
-    match = LINE.match(line)
+    match = ERROR_LINE.match(line)
     assert match, line
     return match
 
@@ -35,14 +33,14 @@ def _write(path: Path, text: str) -> Path:
 
 def test_limits_are_far_above_what_the_shipped_library_needs():
     worst = {"files": 0, "bytes": 0, "values": 0}
-    for path in sorted(SHIPPED.glob("*.yaml")):
+    for path in sorted(SCENARIOS.glob("*.yaml")):
         doc = load_document(path)
         worst["files"] = max(worst["files"], len(doc.files))
         worst["bytes"] = max(worst["bytes"], sum(p.stat().st_size for p in doc.files))
         worst["values"] = max(worst["values"], len(doc.marks))
     assert worst["files"] - 1 <= budget.MAX_INCLUDES / 50
     assert worst["bytes"] <= budget.MAX_TOTAL_BYTES / 100
-    assert max(p.stat().st_size for p in SHIPPED.rglob("*.yaml")) <= budget.MAX_FILE_BYTES / 100
+    assert max(p.stat().st_size for p in SCENARIOS.rglob("*.yaml")) <= budget.MAX_FILE_BYTES / 100
     assert worst["values"] <= budget.MAX_NODES / 50
 
 
@@ -184,11 +182,11 @@ def test_the_include_path_setting_widens_the_tree(tmp_path, monkeypatch):
     assert load_document(case, include_path=[tmp_path / "lib"]).data == {"x": {"z": 1}}
 
 
-def test_the_shipped_library_is_allowed_from_anywhere(tmp_path, short_scenario_factory):
+def test_the_shipped_library_is_allowed_from_anywhere(tmp_path):
     """Absolute and ``../`` paths into the shipped library work from any folder (tests use them)."""
-    case = _write(tmp_path / "short.yaml", short_scenario_factory())
+    case = _write(tmp_path / "short.yaml", short_scenario_text())
     assert load_scenario(case).scenario.name == "short_id1"
-    relative = os.path.relpath(SHIPPED / "components" / "solver" / "default.yaml", tmp_path)
+    relative = os.path.relpath(COMPONENTS / "solver" / "default.yaml", tmp_path)
     doc = load_document(_write(tmp_path / "s.yaml", f"solver: {{include: {relative}}}\n"))
     assert doc.data["solver"]["integrator"] == "newmark"
 
@@ -239,9 +237,9 @@ def test_messages_stay_on_one_line(tmp_path):
 
 def test_the_pure_python_parser_gives_the_same_result(tmp_path, monkeypatch):
     """Where PyYAML lacks libyaml the loader falls back to PyYAML's own parser."""
-    fast = {p.name: load_document(p).data for p in sorted(SHIPPED.glob("*.yaml"))}
-    monkeypatch.setattr(safe_yaml, "_FastParser", None)
-    assert {p.name: load_document(p).data for p in sorted(SHIPPED.glob("*.yaml"))} == fast
+    fast = {p.name: load_document(p).data for p in sorted(SCENARIOS.glob("*.yaml"))}
+    monkeypatch.setattr(safe_yaml, "LIBYAML_PARSER", None)
+    assert {p.name: load_document(p).data for p in sorted(SCENARIOS.glob("*.yaml"))} == fast
     m = _error(_write(tmp_path / "y.yaml", "name: x\noperation:\n  speed_kmh: [275\n"))
     assert "YAML syntax error" in m["msg"] and m["path"].startswith("operation.speed_kmh")
     m = _error(_write(tmp_path / "r.yaml", "x: &r [*r]\n"))

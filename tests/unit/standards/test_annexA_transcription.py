@@ -13,12 +13,11 @@ from pathlib import Path
 
 import pytest
 import yaml
+from builders import COMPONENTS, ROOT
 
 from ocl_sim.spec.kinds import KINDS
 from ocl_sim.standards.static_tables import static_reference
 
-ROOT = Path(__file__).resolve().parents[3]
-COMPONENTS = ROOT / "scenarios" / "components"
 LINES = {  # column of Table A.1 -> component file
     0: ("annexA_ac_simple", "A.2"),
     1: ("annexA_ac_stitched", "A.3"),

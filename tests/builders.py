@@ -1,0 +1,199 @@
+"""What the tests build, in one place: the checkout's folders, small hand-made lines (no scenario
+files), a short scenario text, and the reading of located error lines.
+
+Importable from any test as ``builders`` (``pythonpath = ["tests"]`` in pyproject.toml)::
+
+    from builders import simple_line, short_scenario_text
+
+A test that needs a line of its own (other spans, stitch wires, twin contact wires, a component
+under test) builds it with :mod:`ocl_sim.model` directly; these are the lines many tests share.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+import pytest
+
+from ocl_sim.errors import ScenarioError
+from ocl_sim.model.assemble import build_model
+from ocl_sim.model.components import (
+    CatenaryProperties,
+    DropperProperties,
+    MessengerSupportProperties,
+    SteadyArmProperties,
+    WireProperties,
+)
+from ocl_sim.model.geometry import (
+    DropperRow,
+    SupportLayout,
+    TensionLengthLayout,
+    expand_span,
+    uniform_tension_length,
+)
+from ocl_sim.model.model import Model
+
+ROOT = Path(__file__).resolve().parents[1]
+SCENARIOS = ROOT / "scenarios"
+COMPONENTS = SCENARIOS / "components"
+
+
+# -- hand-made lines --------------------------------------------------------------------------
+def catenary(
+    *,
+    T_cw: float = 20000.0,
+    T_mw: float = 15000.0,
+    m_cw: float = 1.2,
+    m_mw: float = 1.0,
+    EI_cw: float = 0.0,
+    EI_mw: float = 0.0,
+    k_dropper: float = 1.0e5,
+    clamps: bool = True,
+    arm_length_m: float = 1.2,
+    arm_kg_m: float = 0.75,
+    support: MessengerSupportProperties | None = None,
+    n_cw: int = 1,
+) -> CatenaryProperties:
+    """Catenary data in round numbers: no stitch wire, fixed messenger supports unless
+    ``support``; droppers with wire and clamp masses unless ``clamps`` is False (massless)."""
+    return CatenaryProperties(
+        contact=WireProperties(T_cw, m_cw, EI_cw),
+        messenger=WireProperties(T_mw, m_mw, EI_mw),
+        dropper=DropperProperties(
+            stiffness_tension_N_m=k_dropper,
+            mass_per_length_kg_m=0.12 if clamps else 0.0,
+            clamp_messenger_kg=0.2 if clamps else 0.0,
+            clamp_contact_kg=0.16 if clamps else 0.0,
+        ),
+        steady_arm=SteadyArmProperties(arm_length_m, arm_kg_m),
+        messenger_support=support or MessengerSupportProperties(),
+        n_contact_wires=n_cw,
+    )
+
+
+def single_span(
+    length_m: float,
+    rows: Sequence[DropperRow],
+    *,
+    cw_height: float = 0.0,
+    encumbrance: float = 1.2,
+    name: str = "TL",
+) -> TensionLengthLayout:
+    """One span between two anchors (no steady arm, no messenger support)."""
+    a = SupportLayout(0.0, cw_height, cw_height + encumbrance)
+    b = SupportLayout(length_m, cw_height, cw_height + encumbrance)
+    return TensionLengthLayout(name=name, supports=(a, b), spans=(expand_span(a, b, rows),))
+
+
+def bare_span(length_m: float, h: float, **catenary_kw) -> Model:
+    """One span without droppers, meshed with elements of ``h`` [m]: contact and messenger
+    wires are two separate tensioned strings (beams where ``EI_cw``/``EI_mw`` are given)."""
+    return build_model([single_span(length_m, [])], catenary(**catenary_kw), max_element_length_m=h)
+
+
+#: The dropper table of every span of :func:`simple_layout` (55 m spans, symmetric, as the
+#: droppers of Table A.2): positions from the span's left support and design pre-sags [m].
+SIMPLE_DROPPERS_X_M = (4.5, 10.25, 16.0, 21.75, 27.5, 33.25, 39.0, 44.75, 50.5)
+SIMPLE_PRESAG_M = (0.0, 0.024, 0.041, 0.052, 0.055, 0.052, 0.041, 0.024, 0.0)
+SIMPLE_SPAN_M = 55.0
+
+
+def simple_layout(n_spans: int, stagger_m: float | None = None) -> TensionLengthLayout:
+    """A uniform tension length ``TL`` of ``n_spans`` 55 m spans with the dropper table above."""
+    rows = [
+        DropperRow(x_m=x, presag_m=p)
+        for x, p in zip(SIMPLE_DROPPERS_X_M, SIMPLE_PRESAG_M, strict=True)
+    ]
+    return uniform_tension_length(
+        name="TL",
+        span_length_m=SIMPLE_SPAN_M,
+        n_spans=n_spans,
+        contact_wire_height_m=0.0,
+        encumbrance_m=1.2,
+        droppers=rows,
+        stagger_m=stagger_m,
+    )
+
+
+def simple_catenary(**overrides) -> CatenaryProperties:
+    """:func:`catenary` with the wires of Annex A's simple catenary (22 kN / 16 kN, EI) and
+    stiff droppers; ``overrides`` are :func:`catenary`'s keywords."""
+    kw = {
+        "T_cw": 22000.0,
+        "T_mw": 16000.0,
+        "m_cw": 1.35,
+        "m_mw": 1.08,
+        "EI_cw": 180.0,
+        "EI_mw": 80.0,
+        "k_dropper": 2.3e5,
+    }
+    kw.update(overrides)
+    return catenary(**kw)
+
+
+def simple_line(
+    n_spans: int = 7,
+    h: float = 0.25,
+    mode: str = "design_heights",
+    stagger_m: float | None = None,
+    **catenary_kw,
+) -> Model:
+    """An Annex-A-like simple catenary of ``n_spans`` spans (:func:`simple_layout`,
+    :func:`simple_catenary`), elements of ``h`` [m], form finding ``mode``."""
+    return build_model(
+        [simple_layout(n_spans, stagger_m)],
+        simple_catenary(**catenary_kw),
+        form_finding=mode,
+        max_element_length_m=h,
+    )
+
+
+# -- scenario text ----------------------------------------------------------------------------
+def short_scenario_text(name: str = "short_id1", static: bool = True) -> str:
+    """A copy of annexA_id1 that runs in seconds: 10 spans, one pantograph, a 2-span analysis
+    section (the checks against Table A.6 still made; the static check of Table A.2 unless
+    ``static`` is False). Includes are absolute, so the text works from any folder."""
+    static_line = "  static: {table: A.2}\n" if static else ""
+    return f"""name: {name}
+description: Short copy of annexA_id1 for the report tests.
+catenary:
+  include: {COMPONENTS / "catenaries" / "annexA_ac_simple.yaml"}
+  uniform: {{n_spans: 10}}
+pantographs:
+  AC: {{include: {COMPONENTS / "pantographs" / "annexA_ac.yaml"}}}
+operation:
+  speed_kmh: 275
+  train:
+    - {{pantograph: AC, distance_m: 0, force: {{kind: mean, mean_contact_force_N: 143}}}}
+solver: {{include: {COMPONENTS / "solver" / "default.yaml"}}}
+analysis:
+  section: {{kind: middle_spans, n_spans: 2}}
+  filter: {{kind: butterworth, order: 6, cutoff_Hz: 20, zero_phase: true}}
+validation:
+{static_line}  dynamic: {{kind: reference_model, combination_id: 1}}
+"""
+
+
+# -- located error lines ----------------------------------------------------------------------
+#: One line of a :class:`~ocl_sim.errors.ScenarioError`: ``file:line:col: field.path: message``.
+ERROR_LINE = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<col>\d+): (?P<path>\S+): (?P<msg>.+)$")
+
+
+def located_errors(load: Callable[[Path], object], path: Path) -> list[re.Match]:
+    """The lines of the :class:`~ocl_sim.errors.ScenarioError` that ``load(path)`` raises,
+    matched by :data:`ERROR_LINE` (the call must raise, and every line must be located)."""
+    with pytest.raises(ScenarioError) as info:
+        load(path)
+    matches = [ERROR_LINE.match(line) for line in info.value.messages]
+    assert all(matches), info.value.messages
+    return matches
+
+
+def line_of(path: Path, needle: str) -> int:
+    """The number (from 1) of the first line of ``path`` that contains ``needle``."""
+    for number, line in enumerate(path.read_text().splitlines(), start=1):
+        if needle in line:
+            return number
+    raise AssertionError(f"{needle!r} not in {path}")
