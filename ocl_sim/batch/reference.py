@@ -43,6 +43,7 @@ from ocl_sim.batch.reference_docs import docs_path, render_docs_section, replace
 from ocl_sim.paths import checkout_root
 from ocl_sim.results.atomic import write_text_atomic
 from ocl_sim.results.contract import Summary
+from ocl_sim.spec.sweep import METRICS
 
 __all__ = [
     "ABSOLUTE_TOLERANCE",
@@ -60,22 +61,10 @@ RELATIVE_TOLERANCE = 1e-6
 #: Absolute tolerance of a pinned value, in its own unit (N, mm, mm/N, m, %): for values at 0.
 ABSOLUTE_TOLERANCE = 1e-9
 
-#: The clause-9 outputs of each pantograph that are pinned (keys of ``summary.json``).
-PANTOGRAPH_FIGURES = (
-    "mean_N",
-    "std_N",
-    "std_0_5_N",
-    "std_5_20_N",
-    "std_0_20_N",
-    "max_N",
-    "min_N",
-    "stat_max_N",
-    "stat_min_N",
-    "contact_loss_pct",
-    "contact_loss_unfiltered_pct",
-    "contact_point_range_mm",
-    "max_uplift_support_mm",
-)
+#: The clause-9 outputs of each pantograph that are pinned (keys of ``summary.json``): the
+#: numbers of ``summary.csv`` but skewness and excess kurtosis (the shape of the force
+#: histogram, reported, not assessed by the standard, and not pinned since the first pin).
+PANTOGRAPH_FIGURES = tuple(m for m in METRICS if m not in ("skewness", "excess_kurtosis"))
 #: Keys of a check that are pinned.
 _CHECK_KEYS = ("quantity", "pantograph", "value", "lower", "upper", "passed", "passed_strict")
 _STATIC_CHECK_KEYS = ("quantity", "x_m", "value", "reference", "passed")

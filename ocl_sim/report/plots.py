@@ -61,6 +61,16 @@ _COLOURS = ("#1f4e79", "#c55a11", "#548235", "#7030a0", "#bf9000", "#2f5597")
 _SECTION_COLOUR = "#fff2cc"
 
 
+def _finish(fig, ax, xlabel: str, ylabel: str, legend_loc: str = "upper right") -> str:
+    """Label the axes, grid, legend, tight layout: the common end of the report's line plots."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc=legend_loc)
+    fig.tight_layout()
+    return figure_svg(fig)
+
+
 def _colour(i: int) -> str:
     return _COLOURS[i % len(_COLOURS)]
 
@@ -173,12 +183,7 @@ def force_histogram_svg(histograms: list[dict]) -> str:
         )
         if np.isfinite(h["mean_N"]):
             ax.axvline(h["mean_N"], color=_colour(i), lw=0.8, ls="--")
-    ax.set_xlabel("contact force (low-pass) [N]   (dashed: mean)")
-    ax.set_ylabel("share of samples [%]")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="upper right")
-    fig.tight_layout()
-    return figure_svg(fig)
+    return _finish(fig, ax, "contact force (low-pass) [N]   (dashed: mean)", "share of samples [%]")
 
 
 def force_spectrum_svg(spectra: list[dict], split_Hz: float = 5.0, top_Hz: float = 20.0) -> str:
@@ -209,14 +214,10 @@ def force_spectrum_svg(spectra: list[dict], split_Hz: float = 5.0, top_Hz: float
             ),
         )
     ax.set_xlim(0.0, 1.25 * top_Hz)
-    ax.set_xlabel(
+    xlabel = (
         f"frequency [Hz]   (blue: 0–{split_Hz:g} Hz band, orange: {split_Hz:g}–{top_Hz:g} Hz band)"
     )
-    ax.set_ylabel("amplitude [N]")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="upper right")
-    fig.tight_layout()
-    return figure_svg(fig)
+    return _finish(fig, ax, xlabel, "amplitude [N]")
 
 
 def support_uplift_svg(uplifts: list[dict], section_m: tuple[float, float] | None = None) -> str:
@@ -239,13 +240,10 @@ def support_uplift_svg(uplifts: list[dict], section_m: tuple[float, float] | Non
         offset = (i - (n - 1) / 2) * 1.2
         ax.vlines([x + offset for x in xs], 0.0, ys, color=_colour(i), lw=2.0)
         ax.plot([x + offset for x in xs], ys, "o", color=_colour(i), ms=4, label=u["label"])
-    ax.set_xlabel("chainage of the support [m]")
-    ax.set_ylabel("max. uplift at support [mm]")
     ax.set_ylim(bottom=0.0)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="lower right")
-    fig.tight_layout()
-    return figure_svg(fig)
+    return _finish(
+        fig, ax, "chainage of the support [m]", "max. uplift at support [mm]", "lower right"
+    )
 
 
 def contact_point_height_svg(
@@ -268,9 +266,9 @@ def contact_point_height_svg(
         ax.plot(tr["x_m"], tr["height_mm"], color=_colour(i), lw=0.8, label=tr["label"])
     _xlim_to_data(ax, traces)
     _mark_supports(ax, support_x_m)
-    ax.set_xlabel("chainage of the contact point [m] (shaded: analysis section, ▲: supports)")
-    ax.set_ylabel("contact point height [mm]")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="upper right")
-    fig.tight_layout()
-    return figure_svg(fig)
+    return _finish(
+        fig,
+        ax,
+        "chainage of the contact point [m] (shaded: analysis section, ▲: supports)",
+        "contact point height [mm]",
+    )

@@ -82,34 +82,41 @@ def _folder_fd(folder: Path) -> int | None:
         return None
 
 
+def _try_lock(folder: Path) -> tuple[int | None, bool | None]:
+    """Open ``folder`` and try an exclusive, non-blocking ``flock`` on it.
+
+    Returns
+    -------
+    tuple
+        ``(fd, True)``: the lock is ours, held through ``fd``; ``(None, False)``: another
+        process holds it; ``(None, None)``: cannot tell (no descriptor or no ``flock``).
+    """
+    fd = _folder_fd(folder)
+    if fd is None:
+        return None, None
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        os.close(fd)
+        return None, False
+    except OSError:
+        os.close(fd)
+        return None, None
+    return fd, True
+
+
 def lock_folder(folder: Path) -> int | None:
     """Hold an exclusive ``flock`` on ``folder`` (a file descriptor), or None where the file
     system has no ``flock`` (then the pid in the name alone says whether the writer lives)."""
-    fd = _folder_fd(folder)
-    if fd is None:
-        return None
-    try:
-        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except OSError:
-        os.close(fd)
-        return None
-    return fd
+    return _try_lock(folder)[0]
 
 
 def _locked_by_someone(folder: Path) -> bool | None:
     """Whether another process holds the ``flock`` of ``folder`` (None: cannot tell)."""
-    fd = _folder_fd(folder)
-    if fd is None:
-        return None
-    try:
-        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except BlockingIOError:
-        return True
-    except OSError:
-        return None
-    finally:
+    fd, ours = _try_lock(folder)
+    if fd is not None:
         os.close(fd)
-    return False
+    return None if ours is None else not ours
 
 
 def pid_alive(pid: int) -> bool:

@@ -16,7 +16,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from ocl_sim.run.plan import target_mean_forces_N
+from ocl_sim.assess.quantities import target_mean_forces_N
 from ocl_sim.run.postprocess import postprocess
 from ocl_sim.run.prepare import Prepared, simulate_scenario
 from ocl_sim.solve.dynamic import Simulation
@@ -69,7 +69,7 @@ def simulate_to_mean_force(
     on_pass: Callable[[int], None] | None = None,
 ) -> MeanForceRun:
     """Passages of the train until every mean contact force is within ``tolerance_N`` of its
-    target (:func:`~ocl_sim.run.plan.target_mean_forces_N`), at most ``max_passes``.
+    target (:func:`~ocl_sim.assess.quantities.target_mean_forces_N`), at most ``max_passes``.
 
     Each pass after the first runs with ``F + (target − mean)`` of the one before; the loop
     stops when every pantograph's miss is at most ``tolerance_N`` or after ``max_passes``

@@ -2,9 +2,10 @@
 
 :func:`plan_run` places the train so that the analysis section sees no start-up transient
 (docs/dynamic.md); :func:`pantograph_inputs` and :func:`dynamic_settings` turn the scenario's
-train and ``solver`` into the solver's inputs. :func:`target_mean_forces_N` (defined in
-:mod:`ocl_sim.assess.quantities`) and :data:`TAIL_S` (defined in :mod:`ocl_sim.post.filters`)
-are imported from the lower stages and offered here too, where the run's modules look for them.
+train and ``solver`` into the solver's inputs. The target force
+(:func:`ocl_sim.assess.quantities.target_mean_forces_N`) and the tail after the section
+(:data:`ocl_sim.post.filters.TAIL_S`) are defined once in the lower stages, which judge the
+input with the same numbers.
 """
 
 from __future__ import annotations
@@ -27,12 +28,10 @@ __all__ = [
     "ADVISORY_RUN_IN_SPANS",
     "END_CLEARANCE_SPANS",
     "MIN_RUN_IN_SPANS",
-    "TAIL_S",
     "RunPlan",
     "dynamic_settings",
     "pantograph_inputs",
     "plan_run",
-    "target_mean_forces_N",
 ]
 
 #: Shortest run-in of every pantograph before the analysis section [spans] (see docs/dynamic.md).
