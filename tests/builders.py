@@ -1,9 +1,11 @@
 """What the tests build, in one place: the checkout's folders, small hand-made lines (no scenario
-files), a short scenario text, and the reading of located error lines.
+files), a short scenario text, the reading of located error lines, and small ``summary.json``
+contents that the contract (:class:`ocl_sim.results.contract.Summary`) accepts, for tests of
+what reads a summary (report, run folder, batch) without a run.
 
 Importable from any test as ``builders`` (``pythonpath = ["tests"]`` in pyproject.toml)::
 
-    from builders import simple_line, short_scenario_text
+    from builders import simple_line, short_scenario_text, summary_dict
 
 A test that needs a line of its own (other spans, stitch wires, twin contact wires, a component
 under test) builds it with :mod:`ocl_sim.model` directly; these are the lines many tests share.
@@ -14,6 +16,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -34,6 +37,7 @@ from ocl_sim.model.geometry import (
     uniform_tension_length,
 )
 from ocl_sim.model.model import Model
+from ocl_sim.results.contract import PantographResult, Summary
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIOS = ROOT / "scenarios"
@@ -197,3 +201,120 @@ def line_of(path: Path, needle: str) -> int:
         if needle in line:
             return number
     raise AssertionError(f"{needle!r} not in {path}")
+
+
+# -- summary.json contents -----------------------------------------------------------------
+#: Keys a summary of this version may lack: the contract derives them from the checks.
+DERIVED_SUMMARY_KEYS = (
+    "checks_total",
+    "checks_passed",
+    "checks_passed_strict",
+    "trustworthy",
+    "untrustworthy_reasons",
+    "verdict_strict",
+)
+
+
+def pantograph_dict(index: int = 1, **values: Any) -> dict[str, Any]:
+    """The ``pantographs`` entry of pantograph ``index``: every number 1.5 unless given."""
+    p: dict[str, Any] = {k: 1.5 for k in PantographResult.model_fields}
+    p.update(
+        index=index,
+        name="AC",
+        contact_point_range_per_span_mm=[1.5, 2.0],
+        uplift_at_supports=[{"support": "uniform/5", "x_m": 220.0, "uplift_mm": 51.0}],
+        bands=[],
+        histogram={"edges_N": [0.0, 100.0, 200.0], "counts": [3, 4]},
+        n_samples=7,
+    )
+    p.update(values)
+    return p
+
+
+def check_dict(passed: bool = True, pantograph: int = 1, **values: Any) -> dict[str, Any]:
+    """A check of F_m against 141 to 145 N (Table A.6): ``passed`` at both precisions."""
+    c: dict[str, Any] = {
+        "quantity": "mean_force_N",
+        "pantograph": pantograph,
+        "value": 143.1,
+        "shown": 143.0,
+        "lower": 141.0,
+        "upper": 145.0,
+        "passed": passed,
+        "passed_strict": passed,
+        "clause": "A.4, Table A.6",
+    }
+    c.update(values)
+    return c
+
+
+def _verdict(passed: list[bool], reasons: list[str]) -> str:
+    if reasons:
+        return "untrustworthy"
+    return "none" if not passed else "pass" if all(passed) else "fail"
+
+
+def summary_dict(
+    pantographs: list[dict[str, Any]] | None = None,
+    checks: list[dict[str, Any]] | None = None,
+    reasons: list[str] | None = None,
+    **values: Any,
+) -> dict[str, Any]:
+    """A whole ``summary.json`` of scenario ``s``: two pantographs and two checks (one fails)
+    unless given; counts and verdicts follow from the checks and ``reasons``."""
+    pantographs = [pantograph_dict(1), pantograph_dict(2)] if pantographs is None else pantographs
+    checks = [check_dict(True), check_dict(False, 2)] if checks is None else checks
+    reasons = [] if reasons is None else reasons
+    n = len(pantographs)
+    s: dict[str, Any] = {
+        "scenario": "s",
+        "ocl_sim_version": "0.1.0",
+        "input_sha256": "ab" * 32,
+        "input_files": {"/x/s.yaml": "cd" * 32},
+        "speed_kmh": 275.0,
+        "filter": {
+            "kind": "butterworth",
+            "order": 6,
+            "cutoff_Hz": 20.0,
+            "design_cutoff_Hz": 21.5,
+            "zero_phase": True,
+            "effective_order": 12,
+            "note": "low-pass",
+        },
+        "analysis_section_m": [110.0, 220.0],
+        "solver": {
+            "element_length_m": 0.5,
+            "time_step_s": 0.001,
+            "integrator": "newmark",
+            "contact_stiffness_N_m": 1e6,
+            "hht_alpha": 0.0,
+            "rayleigh_on": "wires",
+        },
+        "run": {
+            "leading_x0_m": -80.0,
+            "start_x_m": [-80.0 - 200.0 * i for i in range(n)],
+            "run_in_m": [190.0 + 200.0 * i for i in range(n)],
+            "duration_s": 2.0,
+            "end_clearance_m": 30.0,
+            "uplift_force_N": [143.0] * n,
+            "passes": 1,
+            "advisories": [],
+        },
+        "equilibrium": {"droppers": 90, "slack_at_rest": []},
+        "pantographs": pantographs,
+        "checks": checks,
+        "checks_total": len(checks),
+        "checks_passed": sum(c["passed"] for c in checks),
+        "checks_passed_strict": sum(c["passed_strict"] for c in checks),
+        "trustworthy": not reasons,
+        "untrustworthy_reasons": reasons,
+        "verdict": _verdict([c["passed"] for c in checks], reasons),
+        "verdict_strict": _verdict([c["passed_strict"] for c in checks], reasons),
+    }
+    s.update(values)
+    return s
+
+
+def summary_model(**kwargs: Any) -> Summary:
+    """:func:`summary_dict` as a :class:`Summary`."""
+    return Summary.model_validate(summary_dict(**kwargs))

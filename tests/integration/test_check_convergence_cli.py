@@ -5,7 +5,7 @@ import json
 import math
 
 import pytest
-from summary_data import pantograph_dict
+from builders import pantograph_dict
 from typer.testing import CliRunner
 
 from ocl_sim.assess.inputs import load_scenario

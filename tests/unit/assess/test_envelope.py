@@ -7,7 +7,7 @@ import types
 from pathlib import Path
 
 import pytest
-from summary_data import check_dict, summary_model
+from builders import check_dict, summary_model
 from typer.testing import CliRunner
 
 from ocl_sim.assess.inputs import load_scenario
@@ -147,7 +147,7 @@ def test_validated_folder_of_runs_and_certificate(tmp_path, monkeypatch):
 
     # what follows the verification (tested in tests/unit/run/test_results_integrity.py): the
     # verdict, the target and the scenario of a verified folder; summary.json holds here only
-    # the keys that differ from summary_data's (the contract's Summary of scenario s)
+    # the keys that differ from builders.summary_dict's (the contract's Summary of scenario s)
     def verified(folder, series=True):
         edits = json.loads((Path(folder) / "summary.json").read_text(encoding="utf-8"))
         edits.setdefault("input_sha256", input_sha256(b1))

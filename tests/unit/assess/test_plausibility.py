@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from summary_data import pantograph_dict
+from builders import pantograph_dict
 
 from ocl_sim.assess import advisories as adv
 from ocl_sim.assess import memory as mem

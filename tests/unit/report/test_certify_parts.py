@@ -5,7 +5,7 @@ import re
 
 import numpy as np
 import pytest
-from summary_data import pantograph_dict, summary_model
+from builders import pantograph_dict, summary_model
 
 from ocl_sim.assess.validity import coverage
 from ocl_sim.batch import certify

@@ -2,7 +2,7 @@
 :func:`ocl_sim.post.bands.amplitude_spectrum`, tested in tests/unit/post/test_bands.py)."""
 
 import numpy as np
-from summary_data import check_dict
+from builders import check_dict
 
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.report import identity

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import jsonschema
 import pytest
+from builders import DERIVED_SUMMARY_KEYS
 from pydantic import ValidationError
 
 from ocl_sim.assess.checks import check_counts, verdict, with_strict
@@ -36,15 +37,6 @@ from ocl_sim.spec.sweep import METRICS
 
 ROOT = Path(__file__).resolve().parents[3]
 SCHEMA_FILE = ROOT / "schemas" / "summary.schema.json"
-#: Keys older summaries of this version lack (derived where absent).
-DERIVED_TOP = (
-    "checks_total",
-    "checks_passed",
-    "checks_passed_strict",
-    "trustworthy",
-    "untrustworthy_reasons",
-    "verdict_strict",
-)
 
 
 COARSE_SOLVER = (
@@ -264,7 +256,7 @@ def test_a_broken_file_is_a_located_error(tmp_path, run_data):
 # -- (c) older summaries of this version ------------------------------------------------------
 def test_a_summary_without_the_strict_keys_loads(schema, run_text, run_data):
     old = copy.deepcopy(run_data)
-    for key in DERIVED_TOP:
+    for key in DERIVED_SUMMARY_KEYS:
         del old[key]
     for c in old["checks"]:
         del c["shown"], c["passed_strict"]

@@ -4,8 +4,8 @@ import json
 
 import numpy as np
 import pytest
+from builders import summary_dict
 from pydantic import ValidationError
-from summary_data import summary_dict
 
 from ocl_sim.errors import ScenarioError
 from ocl_sim.results.contract import Summary

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from summary_data import summary_model
+from builders import summary_model
 
 from ocl_sim.assess.checks import (
     REFERENCE_KEYS,
@@ -85,14 +85,7 @@ def test_support_points_name_every_steady_arm(id1):
 
 def test_assess_reference_ranges_at_printed_precision(id1):
     sc, _ = id1
-    from ocl_sim.standards.dynamic_tables import reference_ranges
-
-    ranges = reference_ranges(1)
-    res = []
-    for p in (1, 2):
-        r = {key: float(np.mean(ranges[p][q])) for q, key in REFERENCE_KEYS.items()}
-        r["index"] = p
-        res.append(r)
+    res = _id1_mid_results()
     checks = assess(res, sc)
     assert checks and all(c["passed"] for c in checks)
     assert verdict(checks) == "pass"

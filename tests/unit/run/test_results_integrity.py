@@ -7,23 +7,13 @@ import hashlib
 import json
 
 import pytest
-from summary_data import summary_dict
+from builders import DERIVED_SUMMARY_KEYS, summary_dict
 
 from ocl_sim.errors import ScenarioError
 from ocl_sim.results.contract import Summary
 from ocl_sim.results.manifest import BOUND_FILES, MANIFEST_NAME, file_sha256, write_manifest
 from ocl_sim.results.summary import SUMMARY_KEYS
 from ocl_sim.run.folder import read_run_folder
-
-#: Keys a summary of this version may lack: derived from the checks where absent.
-DERIVED = (
-    "checks_total",
-    "checks_passed",
-    "checks_passed_strict",
-    "trustworthy",
-    "untrustworthy_reasons",
-    "verdict_strict",
-)
 
 
 @pytest.fixture
@@ -35,7 +25,7 @@ def test_a_sound_summary_has_no_problems(summary):
     assert set(SUMMARY_KEYS) == set(summary)
     assert Summary.problems(summary) == []
     # the keys derived from the checks may be absent (older summaries of this version)
-    for key in DERIVED:
+    for key in DERIVED_SUMMARY_KEYS:
         lean = {k: v for k, v in summary.items() if k != key}
         assert Summary.problems(lean) == []
     # the contract forbids unknown keys (extra="forbid"): a renamed or forged key is refused,
