@@ -46,6 +46,8 @@ Index = Annotated[int, Field(ge=1)]
 Sha256 = Annotated[str, Field(pattern=r"^[0-9a-f]{64}$")]
 #: By the checks; ``"none"`` without; ``"untrustworthy"``: the sanity check failed, checks void.
 Verdict = Literal["pass", "fail", "none", "untrustworthy"]
+#: The dynamic target of the run (scenario ``validation.dynamic.kind``).
+Target = Literal["acceptance", "reference_model", "line_test", "none"]
 
 
 def _optional(**constraints: Any) -> Any:
@@ -243,6 +245,9 @@ class Check(_Model):
     """``lower ≤ value ≤ upper`` without rounding. Derived where absent."""
     clause: str
     """Clause and table of the range, e.g. ``"A.4, Table A.6"``."""
+    informative: bool = False
+    """The limit is informative: quoted second-hand by our sources (EN 50367 acceptance values,
+    ``standards/en50367.yaml``), not read from the standard itself."""
 
     @model_validator(mode="before")
     @classmethod
@@ -303,6 +308,10 @@ class Summary(_Model):
     equilibrium: EquilibriumInfo
     pantographs: Annotated[list[PantographResult], Field(min_length=1)]
     """Leading first."""
+    target: Target = _optional()
+    """What the checks judge against (``validation.dynamic.kind``): ``"acceptance"`` (an
+    "Assessment report"), ``"reference_model"`` or ``"line_test"`` (a "Validation report"),
+    ``"none"``. Absent (None) in summaries written before it existed."""
     checks: list[Check]
     checks_total: Count = _optional()
     """Number of checks. Derived where absent (older summaries), like the next five keys."""

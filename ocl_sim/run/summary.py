@@ -122,6 +122,7 @@ def build_summary(
         ),
         equilibrium=equilibrium_summary(prep.equilibrium),
         pantographs=[PantographResult.model_validate(r) for r in results],
+        target=sc.validation.dynamic.kind,
         checks=[Check.model_validate(c) for c in checks],
         **check_counts(checks),
         trustworthy=not reasons,

@@ -87,6 +87,10 @@ class SteadyArmSpec(StrictModel):
     """Inclination of the arm to the horizontal [°] (Table B.4); where not given it follows from
     the static equilibrium, ``tan α = V/H`` (the arm's registration stiffness is evaluated at
     it, docs/validation.md 2.6)."""
+    uplift_clearance_mm: PositiveFloat | None = None
+    """Free vertical movement of the steady arm before it meets the registration arm or a stop
+    [mm]; the acceptance target checks the uplift at the supports against it (``2 × uplift ≤
+    clearance``, docs/acceptance.md). None: that check is not made."""
 
 
 class FixedSupport(StrictModel):

@@ -21,6 +21,20 @@ class LineTestTarget(StrictModel):
     table: Literal["B.40", "B.47"]
 
 
+class AcceptanceTarget(StrictModel):
+    """Acceptance of a line: the EN 50367 values our sources quote (informative), per pantograph.
+
+    The checks are those of ``ocl_sim/standards/en50367.yaml`` (docs/acceptance.md): mean force
+    below the law of the speed (AC only: our sources give no DC law), σ ≤ 0.3·F_m, F_max, the
+    statistical minimum F_m − 3σ > 0, contact loss, and the uplift at the supports against the
+    steady arm's ``uplift_clearance_mm`` where given.
+    """
+
+    kind: Literal["acceptance"]
+    system: Literal["AC", "DC"] = "AC"
+    """Electrification system: selects the mean-force law (none in our sources for DC)."""
+
+
 class NoTarget(StrictModel):
     """No comparison: results only."""
 
@@ -28,7 +42,8 @@ class NoTarget(StrictModel):
 
 
 DynamicTarget = Annotated[
-    ReferenceModelTarget | LineTestTarget | NoTarget, Field(discriminator="kind")
+    ReferenceModelTarget | LineTestTarget | AcceptanceTarget | NoTarget,
+    Field(discriminator="kind"),
 ]
 
 
@@ -51,4 +66,5 @@ class ValidationSpec(StrictModel):
     """Targets of the static and the dynamic checks."""
 
     static: StaticTarget | None = None
-    dynamic: DynamicTarget = NoTarget(kind="none")
+    dynamic: DynamicTarget = AcceptanceTarget(kind="acceptance")
+    """What the dynamic results are judged against; default: acceptance of the line."""
