@@ -37,7 +37,8 @@ from ocl_sim.model.geometry import (
     uniform_tension_length,
 )
 from ocl_sim.model.model import Model
-from ocl_sim.results.contract import PantographResult, Summary
+from ocl_sim.results.contract import Summary
+from ocl_sim.results.pantograph_results import PantographResult
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIOS = ROOT / "scenarios"
@@ -226,6 +227,24 @@ def pantograph_dict(index: int = 1, **values: Any) -> dict[str, Any]:
         bands=[],
         histogram={"edges_N": [0.0, 100.0, 200.0], "counts": [3, 4]},
         n_samples=7,
+        spans=[
+            {
+                "x_start_m": 165.0,
+                "x_end_m": 220.0,
+                "mean_N": 1.5,
+                "std_N": 1.5,
+                "max_N": 1.5,
+                "min_N": 1.5,
+            },
+            {
+                "x_start_m": 220.0,
+                "x_end_m": 275.0,
+                "mean_N": 1.5,
+                "std_N": 1.5,
+                "max_N": 1.5,
+                "min_N": 1.5,
+            },
+        ],
     )
     p.update(values)
     return p
@@ -243,6 +262,7 @@ def check_dict(passed: bool = True, pantograph: int = 1, **values: Any) -> dict[
         "passed": passed,
         "passed_strict": passed,
         "clause": "A.4, Table A.6",
+        "informative": False,
     }
     c.update(values)
     return c
@@ -302,6 +322,13 @@ def summary_dict(
         },
         "equilibrium": {"droppers": 90, "slack_at_rest": []},
         "pantographs": pantographs,
+        "contact_wire": {
+            "max_downward_mm": 24.0,
+            "x_m": 150.0,
+            "time_s": 1.2,
+            "wire": "uniform/contact1",
+        },
+        "target": "reference_model",
         "checks": checks,
         "checks_total": len(checks),
         "checks_passed": sum(c["passed"] for c in checks),

@@ -19,6 +19,7 @@ from typing import Any
 
 import numpy as np
 
+from ocl_sim.assess.acceptance import assess_acceptance
 from ocl_sim.results.contract import Check
 from ocl_sim.spec.scenario import Scenario
 from ocl_sim.standards.dynamic_tables import (
@@ -140,7 +141,8 @@ def assess(results: list[dict[str, Any]], scenario: Scenario) -> list[dict[str, 
     range printed "169" holds 168.5 ≤ F_m < 169.5), except the contact loss, which must not
     exceed the printed value; the strict comparison without rounding is kept beside it
     (:func:`compare_reference`). Line tests (Tables B.40, B.47 with the tolerances of Table 2,
-    clause 10.2): see :func:`assess_line_test`. No target: ``[]``.
+    clause 10.2): see :func:`assess_line_test`. Acceptance of a line (EN 50367 per our sources,
+    informative): :func:`ocl_sim.assess.acceptance.assess_acceptance`. No target: ``[]``.
 
     Returns
     -------
@@ -151,6 +153,8 @@ def assess(results: list[dict[str, Any]], scenario: Scenario) -> list[dict[str, 
         ``value`` itself.
     """
     target = scenario.validation.dynamic
+    if target.kind == "acceptance":
+        return assess_acceptance(results, scenario)
     if target.kind == "line_test":
         return assess_line_test(results, target.table)
     if target.kind != "reference_model":

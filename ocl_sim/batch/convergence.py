@@ -19,7 +19,7 @@ from typing import Any
 from ocl_sim.errors import OclError
 from ocl_sim.report.text import TEXT_FIGURES
 from ocl_sim.results.atomic import write_text_atomic
-from ocl_sim.results.contract import PantographResult
+from ocl_sim.results.pantograph_results import PantographResult
 from ocl_sim.results.summary import json_text
 from ocl_sim.run.postprocess import postprocess
 from ocl_sim.run.prepare import prepare, simulate_scenario

@@ -12,57 +12,32 @@ follow from its checks (:meth:`Summary.problems` lists what is not, one located 
 """
 
 import json
-import math
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
 from pydantic import (
-    BaseModel,
-    BeforeValidator,
-    ConfigDict,
     Field,
     ValidationError,
-    model_serializer,
     model_validator,
 )
 
 from ocl_sim.errors import ScenarioError
+from ocl_sim.results.contract_types import (
+    ContractModel,
+    Count,
+    Finite,
+    Index,
+    Number,
+    Sha256,
+    Target,
+    Verdict,
+    is_number,
+    optional_field,
+)
+from ocl_sim.results.pantograph_results import ContactWireMovement, PantographResult
 
 
-def _finite_or_none(value: Any) -> Any:
-    return None if isinstance(value, float) and not math.isfinite(value) else value
-
-
-def _number(v: Any) -> bool:
-    return isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
-
-
-#: A computed value: a number, or ``null`` where it is not finite.
-Number = Annotated[float | None, BeforeValidator(_finite_or_none)]
-#: A finite number (the scenario's inputs).
-Finite = Annotated[float, Field(allow_inf_nan=False)]
-Count = Annotated[int, Field(ge=0)]
-Index = Annotated[int, Field(ge=1)]
-Sha256 = Annotated[str, Field(pattern=r"^[0-9a-f]{64}$")]
-#: By the checks; ``"none"`` without; ``"untrustworthy"``: the sanity check failed, checks void.
-Verdict = Literal["pass", "fail", "none", "untrustworthy"]
-#: The dynamic target of the run (scenario ``validation.dynamic.kind``).
-Target = Literal["acceptance", "reference_model", "line_test", "none"]
-
-
-def _optional(**constraints: Any) -> Any:
-    """A key that may be absent (and is then derived, or left out): no default in the schema."""
-    return Field(None, json_schema_extra=lambda schema: schema.pop("default", None), **constraints)
-
-
-_CONFIG = ConfigDict(extra="forbid", frozen=True, strict=True, use_attribute_docstrings=True)
-
-
-class _Model(BaseModel):
-    model_config = _CONFIG
-
-
-class FilterInfo(_Model):
+class FilterInfo(ContractModel):
     """The low-pass filter applied before the time-domain statistics (EN 50318:2018, 9.1)."""
 
     kind: Literal["butterworth"]
@@ -80,7 +55,7 @@ class FilterInfo(_Model):
     """The filter in words, as the results state it (9.1)."""
 
 
-class SolverSettings(_Model):
+class SolverSettings(ContractModel):
     """The numerical settings the run used (scenario ``solver``)."""
 
     element_length_m: Finite
@@ -96,7 +71,7 @@ class SolverSettings(_Model):
     """Matrices carrying the Rayleigh damping term."""
 
 
-class RunInfo(_Model):
+class RunInfo(ContractModel):
     """Where the pantographs started and how far they ran before the section (clause 8)."""
 
     leading_x0_m: Number
@@ -116,7 +91,7 @@ class RunInfo(_Model):
     """Notes that are not errors (run-in, time step, plausibility); empty where absent."""
 
 
-class SlackDropper(_Model):
+class SlackDropper(ContractModel):
     """A dropper slack at rest: its given length exceeds the wires' distance."""
 
     tension_length: str
@@ -127,95 +102,11 @@ class SlackDropper(_Model):
     """Length minus the wires' distance [mm]."""
 
 
-class EquilibriumInfo(_Model):
+class EquilibriumInfo(ContractModel):
     """The static state the run starts from (docs/static.md section 3)."""
 
     droppers: Count
     slack_at_rest: list[SlackDropper]
-
-
-class UpliftAtSupport(_Model):
-    """Maximum uplift at one support of the analysis section (9.3)."""
-
-    support: str
-    """``<tension length>/<support number>``, ``/cw2`` for a second contact wire."""
-    x_m: Finite
-    uplift_mm: Number
-    """Maximum filtered contact-wire displacement in the pantograph's passage [mm]."""
-    label: str = _optional(min_length=1)
-    """The support's source label (``SupportSpec.label``, e.g. ``"M13"``); absent (None) without."""
-
-    @model_serializer(mode="wrap")
-    def _omit_absent_label(self, handler: Any) -> dict[str, Any]:
-        out = handler(self)
-        if out.get("label") is None:
-            out.pop("label", None)
-        return out
-
-
-class Band(_Model):
-    """σ of the contact force in one band of ``analysis.bands`` (11.4)."""
-
-    low_Hz: Finite
-    high_Hz: Finite
-    std_N: Number
-    """σ of the unfiltered force in ``(low_Hz, high_Hz]``, by FFT over the section [N]."""
-
-
-class Histogram(_Model):
-    """Histogram of the filtered contact force over the section (9.2)."""
-
-    edges_N: list[Finite]
-    """Bin edges [N], one more than ``counts``."""
-    counts: list[Count]
-
-
-class PantographResult(_Model):
-    """The clause-9 results of one pantograph over the analysis section: time-domain values of
-    the force filtered by ``filter`` (9.1), band σ by FFT of the unfiltered force (11.4)."""
-
-    index: Index
-    """1 = leading pantograph (A.4 NOTE 2)."""
-    name: str
-    mean_N: Number
-    """Mean contact force F_m (9.2; Tables A.6–A.8; Table 2: ±2.5 N) [N]."""
-    std_N: Number
-    """Standard deviation σ, divisor n − 1 (9.2; Tables A.6–A.8; Table 2: ±20 %) [N]."""
-    std_0_5_N: Number
-    """σ in 0–5 Hz, FFT of the unfiltered force (11.4; Tables A.6–A.8; Table 2) [N]."""
-    std_5_20_N: Number
-    """σ in 5–20 Hz (11.4; Tables A.6–A.8; Table 2) [N]."""
-    std_0_20_N: Number
-    """σ in 0–20 Hz (11.4; Table 2) [N]."""
-    max_N: Number
-    """Maximum of the filtered force (9.2; Tables A.6–A.8) [N]."""
-    min_N: Number
-    """Minimum of the filtered force (9.2; Tables A.6–A.8) [N]."""
-    stat_max_N: Number
-    """Statistical maximum F_m + 3σ (9.2) [N]."""
-    stat_min_N: Number
-    """Statistical minimum F_m − 3σ (9.2) [N]."""
-    skewness: Number
-    """Skewness of the filtered force (9.2, eq. 1) [-]."""
-    excess_kurtosis: Number
-    """Excess kurtosis of the filtered force (9.2, eq. 2) [-]."""
-    contact_loss_pct: Number
-    """Share of time with F ≤ 0 of the 0–20 Hz force (3.11, 9.1; Tables A.6–A.8) [%]."""
-    contact_loss_unfiltered_pct: Number
-    """The same share of the unfiltered penalty force, informative only [%]."""
-    contact_point_range_mm: Number
-    """Contact-point height range in the longest span, overlaps excluded (10.2; A.6–A.8) [mm]."""
-    max_uplift_support_mm: Number
-    """Largest uplift at the section's supports (9.3; A.6–A.8; Table 2: −10/+20 mm) [mm]."""
-    contact_point_range_per_span_mm: list[Number]
-    """Contact-point range in every span of the section [mm]."""
-    uplift_at_supports: list[UpliftAtSupport]
-    bands: list[Band]
-    histogram: Histogram
-    n_samples: Count
-    """Samples in the section (one per time step)."""
-    mean_lowest_stage_mm: Number
-    """Mean displacement of the lowest pantograph mass from its working position [mm]."""
 
 
 def printed_decimals(*values: float) -> int:
@@ -226,7 +117,7 @@ def printed_decimals(*values: float) -> int:
     return 4
 
 
-class Check(_Model):
+class Check(ContractModel):
     """One result against its range: Tables A.6–A.8 (reference models, A.4, 11.4) or the
     measured value ± the tolerance of Table 2 (line tests, 10.2; Tables B.40, B.47)."""
 
@@ -235,13 +126,13 @@ class Check(_Model):
     pantograph: Index
     value: Number
     """The result compared."""
-    shown: Number = _optional()
+    shown: Number = optional_field()
     """``value`` at the precision of the range (86.32 against "71 to 86": 86). Derived."""
     lower: Number
     upper: Number
     passed: bool
     """``lower ≤ shown ≤ upper`` (contact loss: ``value ≤ upper``), the verdict's basis."""
-    passed_strict: bool = _optional()
+    passed_strict: bool = optional_field()
     """``lower ≤ value ≤ upper`` without rounding. Derived where absent."""
     clause: str
     """Clause and table of the range, e.g. ``"A.4, Table A.6"``."""
@@ -259,14 +150,14 @@ class Check(_Model):
         rounded = (
             "Table A." in str(data.get("clause")) and data.get("quantity") != "contact_loss_pct"
         )
-        if rounded and all(_number(x) for x in (v, lo, hi)):
+        if rounded and all(is_number(x) for x in (v, lo, hi)):
             derived = {"shown": round(v, printed_decimals(lo, hi)), "passed_strict": lo <= v <= hi}
         else:
             derived = {"shown": v, "passed_strict": data.get("passed")}
         return derived | data
 
 
-class CheckCounts(_Model):
+class CheckCounts(ContractModel):
     """How many checks passed, at printed precision and strictly (top-level keys)."""
 
     checks_total: Count
@@ -289,7 +180,7 @@ def _verdict(passed: list[bool], reasons: list[str]) -> Verdict:
     return "none" if not passed else "pass" if all(passed) else "fail"
 
 
-class Summary(_Model):
+class Summary(ContractModel):
     """``summary.json``: the clause-9 results of every pantograph, the checks and the verdict."""
 
     scenario: str
@@ -308,24 +199,26 @@ class Summary(_Model):
     equilibrium: EquilibriumInfo
     pantographs: Annotated[list[PantographResult], Field(min_length=1)]
     """Leading first."""
-    target: Target = _optional()
+    contact_wire: ContactWireMovement | None = None
+    """Maximum downward movement of the contact wire (9.3); None in older files."""
+    target: Target = optional_field()
     """What the checks judge against (``validation.dynamic.kind``): ``"acceptance"`` (an
     "Assessment report"), ``"reference_model"`` or ``"line_test"`` (a "Validation report"),
     ``"none"``. Absent (None) in summaries written before it existed."""
     checks: list[Check]
-    checks_total: Count = _optional()
+    checks_total: Count = optional_field()
     """Number of checks. Derived where absent (older summaries), like the next five keys."""
-    checks_passed: Count = _optional()
+    checks_passed: Count = optional_field()
     """Checks passed at the printed precision."""
-    checks_passed_strict: Count = _optional()
+    checks_passed_strict: Count = optional_field()
     """Checks passed without rounding."""
-    trustworthy: bool = _optional()
+    trustworthy: bool = optional_field()
     """The result sanity check found no reason (``untrustworthy_reasons`` empty)."""
     untrustworthy_reasons: list[str] = []
     """Why the results cannot be trusted (``result_sanity_reasons``); empty where absent."""
     verdict: Verdict
     """By ``passed`` (printed precision): the run's verdict and exit status."""
-    verdict_strict: Verdict = _optional()
+    verdict_strict: Verdict = optional_field()
     """By ``passed_strict``."""
 
     @model_validator(mode="after")

@@ -14,7 +14,8 @@ from typing import Any
 
 import numpy as np
 
-from ocl_sim.results.contract import PantographResult, Summary
+from ocl_sim.results.contract import Summary
+from ocl_sim.results.pantograph_results import PantographResult
 
 __all__ = [
     "PANTOGRAPH_KEYS",
@@ -29,7 +30,7 @@ __all__ = [
 #: Top-level keys of ``summary.json``: the fields of :class:`~ocl_sim.results.contract.Summary`.
 SUMMARY_KEYS = tuple(Summary.model_fields)
 #: Keys of each entry of ``summary.json`` ``pantographs``: the fields of
-#: :class:`~ocl_sim.results.contract.PantographResult`.
+#: :class:`~ocl_sim.results.pantograph_results.PantographResult`.
 PANTOGRAPH_KEYS = tuple(PantographResult.model_fields)
 
 

@@ -59,6 +59,21 @@ class TimeSeries:
         Contact-wire displacement at every support [m], ``(n_s, n_t)``.
     probe_names, probe_x_m, probe_displacement_m
         Contact-wire displacement at the probes of ``analysis.probes`` [m], ``(n_r, n_t)``.
+    contact_point_rest_height_m
+        Height at rest (static equilibrium without pantographs) of the contact wire(s) at each
+        contact point [m], ``(n_p, n_t)``: the upward movement of 9.4 is measured from it.
+    dropper_names, dropper_x_m, dropper_force_N
+        Axial force of each dropper of the analysis section [N], tension positive, ``(n_d,
+        n_t)``; names ``<tension length>/<span>/<dropper>`` (1-based, ``/cw2`` for the second
+        contact wire).
+    steady_arm_names, steady_arm_x_m, steady_arm_force_N
+        Vertical force of each steady arm of the section on its contact wire [N], upwards
+        positive, ``(n_a, n_t)``: the force at rest minus the registration stiffness times the
+        wire's displacement at the arm.
+    envelope_x_m, envelope_wire, envelope_min_m, envelope_max_m, envelope_min_time_s
+        Per node of the contact wires in the section: chainage [m], wire name, lowest and
+        highest displacement from rest during the run [m] (unfiltered) and the time of the
+        lowest [s] (9.3).
     attributes
         Free-form metadata (scenario, solver, start positions, ...).
     """
@@ -78,6 +93,18 @@ class TimeSeries:
     probe_names: tuple[str, ...]
     probe_x_m: FloatArray
     probe_displacement_m: FloatArray
+    contact_point_rest_height_m: FloatArray | None = None
+    dropper_names: tuple[str, ...] = ()
+    dropper_x_m: FloatArray = field(default_factory=lambda: np.zeros(0))
+    dropper_force_N: FloatArray = field(default_factory=lambda: np.zeros((0, 0)))
+    steady_arm_names: tuple[str, ...] = ()
+    steady_arm_x_m: FloatArray = field(default_factory=lambda: np.zeros(0))
+    steady_arm_force_N: FloatArray = field(default_factory=lambda: np.zeros((0, 0)))
+    envelope_x_m: FloatArray = field(default_factory=lambda: np.zeros(0))
+    envelope_wire: tuple[str, ...] = ()
+    envelope_min_m: FloatArray = field(default_factory=lambda: np.zeros(0))
+    envelope_max_m: FloatArray = field(default_factory=lambda: np.zeros(0))
+    envelope_min_time_s: FloatArray = field(default_factory=lambda: np.zeros(0))
     attributes: dict[str, Any] = field(default_factory=dict)
 
     @property
@@ -144,6 +171,9 @@ def write_timeseries(series: TimeSeries, path: Path) -> Path:
             put(p, "contact_point_height_m", series.contact_point_height_m[i], "m")
             put(p, "head_height_m", series.head_height_m[i], "m")
             put(p, "displacement_m", series.pantograph_displacement_m[i], "m")
+            if series.contact_point_rest_height_m is not None:
+                rest = series.contact_point_rest_height_m[i]
+                put(p, "contact_point_rest_height_m", rest, "m")
         s = f.create_group("supports")
         s.create_dataset("names", data=_strings(series.support_names))
         put(s, "x_m", series.support_x_m, "m")
@@ -152,7 +182,60 @@ def write_timeseries(series: TimeSeries, path: Path) -> Path:
         r.create_dataset("names", data=_strings(series.probe_names))
         put(r, "x_m", series.probe_x_m, "m")
         put(r, "displacement_m", series.probe_displacement_m.reshape(-1, series.time_s.size), "m")
+        n_t = series.time_s.size
+        d = f.create_group("droppers")
+        d.attrs["section"] = "the droppers of the analysis section"
+        d.create_dataset("names", data=_strings(series.dropper_names))
+        put(d, "x_m", series.dropper_x_m, "m")
+        put(d, "force_N", series.dropper_force_N.reshape(-1, n_t), "N").attrs["sign"] = (
+            "tension positive"
+        )
+        a = f.create_group("steady_arms")
+        a.create_dataset("names", data=_strings(series.steady_arm_names))
+        put(a, "x_m", series.steady_arm_x_m, "m")
+        put(a, "force_N", series.steady_arm_force_N.reshape(-1, n_t), "N").attrs["sign"] = (
+            "vertical force on the contact wire, upwards positive"
+        )
+        e = f.create_group("contact_wire_envelope")
+        e.create_dataset("wires", data=_strings(series.envelope_wire))
+        put(e, "x_m", series.envelope_x_m, "m")
+        put(e, "min_displacement_m", series.envelope_min_m, "m")
+        put(e, "max_displacement_m", series.envelope_max_m, "m")
+        put(e, "min_time_s", series.envelope_min_time_s, "s")
     return path
+
+
+def _section_fields(f: h5py.File, ps: list) -> dict[str, Any]:
+    """The section's records, where the file has them (files written before lack them)."""
+    out: dict[str, Any] = {}
+    if all("contact_point_rest_height_m" in p for p in ps):
+        out["contact_point_rest_height_m"] = np.array(
+            [p["contact_point_rest_height_m"][()] for p in ps]
+        )
+    if "droppers" in f:
+        d = f["droppers"]
+        out |= {
+            "dropper_names": _decode(d["names"][()]),
+            "dropper_x_m": d["x_m"][()],
+            "dropper_force_N": d["force_N"][()],
+        }
+    if "steady_arms" in f:
+        a = f["steady_arms"]
+        out |= {
+            "steady_arm_names": _decode(a["names"][()]),
+            "steady_arm_x_m": a["x_m"][()],
+            "steady_arm_force_N": a["force_N"][()],
+        }
+    if "contact_wire_envelope" in f:
+        e = f["contact_wire_envelope"]
+        out |= {
+            "envelope_wire": _decode(e["wires"][()]),
+            "envelope_x_m": e["x_m"][()],
+            "envelope_min_m": e["min_displacement_m"][()],
+            "envelope_max_m": e["max_displacement_m"][()],
+            "envelope_min_time_s": e["min_time_s"][()],
+        }
+    return out
 
 
 def read_timeseries(path: Path | BinaryIO) -> TimeSeries:
@@ -194,5 +277,6 @@ def read_timeseries(path: Path | BinaryIO) -> TimeSeries:
             probe_names=_decode(f["probes/names"][()]),
             probe_x_m=f["probes/x_m"][()],
             probe_displacement_m=f["probes/displacement_m"][()],
+            **_section_fields(f, ps),
             attributes=attrs,
         )

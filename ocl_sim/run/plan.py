@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from ocl_sim.assess.acceptance import acceptance_advisories
 from ocl_sim.assess.discretisation import discretisation_advisories
 from ocl_sim.assess.plausibility import plan_advisories
 from ocl_sim.assess.quantities import target_mean_forces_N
@@ -159,6 +160,8 @@ def plan_run(model: Model, scenario: Scenario, settings: DynamicSettings | None 
         v, s.time_step_s, longest_contact_element_m(model), s.hht_alpha
     )
     advisories += plan_advisories(model, scenario)
+    if scenario.validation.dynamic.kind == "acceptance":
+        advisories += acceptance_advisories(scenario)
     return RunPlan(
         speed_m_s=v,
         distances_m=dist,

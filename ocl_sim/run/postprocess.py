@@ -16,6 +16,8 @@ from ocl_sim.errors import SolverError
 from ocl_sim.model.model import Model
 from ocl_sim.post.bands import band_std
 from ocl_sim.post.filters import butterworth_lowpass
+from ocl_sim.post.movement import lowest_point, max_upward_movement
+from ocl_sim.post.spans import span_force_statistics
 from ocl_sim.post.statistics import contact_force_statistics
 from ocl_sim.post.uplift import (
     contact_point_ranges_m,
@@ -28,7 +30,7 @@ from ocl_sim.run.geometry import label_of, line_spans, support_labels
 from ocl_sim.run.plan import RunPlan
 from ocl_sim.spec.scenario import Scenario
 
-__all__ = ["STANDARD_BANDS_HZ", "postprocess"]
+__all__ = ["STANDARD_BANDS_HZ", "contact_wire_movement", "postprocess"]
 
 #: The standard bands of 9.2 written into summary.json.
 STANDARD_BANDS_HZ = {"std_0_5_N": (0.0, 5.0), "std_5_20_N": (5.0, 20.0), "std_0_20_N": (0.0, 20.0)}
@@ -113,6 +115,14 @@ def postprocess(
                 for n, x, u in zip(names, sup_x, uplift.max_uplift_m[p], strict=True)
             ]
         finite = [u["uplift_mm"] for u in ups if np.isfinite(u["uplift_mm"])]
+        up = _upward(series, p, h, sel)
+        spans = [
+            {
+                k: getattr(st, k)
+                for k in ("x_start_m", "x_end_m", "mean_N", "std_N", "max_N", "min_N")
+            }
+            for st in span_force_statistics(series.contact_x_m[p][sel], Ff[sel], a, b)
+        ]
         out.append(
             {
                 "index": p + 1,
@@ -143,6 +153,35 @@ def postprocess(
                 "n_samples": st.n_samples,
                 "mean_lowest_stage_mm": 1e3
                 * float(series.pantograph_displacement_m[p][-1][sel].mean()),
+                "max_contact_point_upward_mm": 1e3 * up.movement_m,
+                "max_contact_point_upward_x_m": up.x_m,
+                "spans": spans,
             }
         )
     return out
+
+
+def _upward(series: TimeSeries, p: int, h: np.ndarray, sel: np.ndarray):
+    """9.4: the filtered contact-point height ``h`` above the wire's rest height, in section."""
+    rest = series.contact_point_rest_height_m
+    if rest is None:
+        return max_upward_movement(np.zeros(0), np.zeros(0), np.zeros(0))
+    return max_upward_movement(series.contact_x_m[p][sel], h[sel], rest[p][sel])
+
+
+def contact_wire_movement(series: TimeSeries) -> dict[str, Any] | None:
+    """9.3: the maximum downward movement of the contact wire over the analysis section.
+
+    From the envelope of the section's contact-wire nodes kept during the run
+    (:class:`~ocl_sim.solve.recording.SectionRecord`; unfiltered: filtering as 9.1 would need
+    every node's history). None where the series has no envelope.
+    """
+    if series.envelope_x_m.size == 0:
+        return None
+    low = lowest_point(series.envelope_x_m, series.envelope_min_m)
+    return {
+        "max_downward_mm": 1e3 * low.movement_m,
+        "x_m": low.x_m,
+        "time_s": float(series.envelope_min_time_s[low.index]),
+        "wire": series.envelope_wire[low.index],
+    }

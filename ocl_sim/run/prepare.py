@@ -107,6 +107,8 @@ def simulate_scenario(
             prep.settings,
             support_points=prep.supports,
             probes=prep.probes,
+            section_m=prep.plan.section_m,
+            steady_arm_force_N=eq.steady_arm_force_N,
             progress=progress,
             keep_system=keep_system,
         )

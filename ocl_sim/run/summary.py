@@ -23,6 +23,7 @@ from ocl_sim.results.contract import (
     SolverSettings,
     Summary,
 )
+from ocl_sim.results.pantograph_results import ContactWireMovement
 from ocl_sim.run.prepare import Prepared
 from ocl_sim.solve.equilibrium import Equilibrium
 from ocl_sim.spec.files import LoadedScenario, input_sha256
@@ -84,6 +85,7 @@ def build_summary(
     checks: list[dict[str, Any]],
     forces: list[float],
     passes: int,
+    contact_wire: dict[str, Any] | None = None,
 ) -> Summary:
     """The ``summary.json`` of a run: a :class:`~ocl_sim.results.contract.Summary`.
 
@@ -122,6 +124,7 @@ def build_summary(
         ),
         equilibrium=equilibrium_summary(prep.equilibrium),
         pantographs=[PantographResult.model_validate(r) for r in results],
+        contact_wire=None if contact_wire is None else ContactWireMovement(**contact_wire),
         target=sc.validation.dynamic.kind,
         checks=[Check.model_validate(c) for c in checks],
         **check_counts(checks),

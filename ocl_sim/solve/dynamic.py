@@ -227,6 +227,8 @@ def simulate(
     *,
     support_points: Sequence[Point] = (),
     probes: Sequence[Point] = (),
+    section_m: tuple[float, float] | None = None,
+    steady_arm_force_N: NDArray[np.float64] | None = None,
     progress: Callable[[float], None] | None = None,
     keep_system: bool = False,
     monitor: Callable[..., None] | None = None,
@@ -252,6 +254,13 @@ def simulate(
         Numerical settings.
     support_points, probes
         ``(name, wire index, x_m)`` of contact-wire points whose displacement is recorded.
+    section_m
+        The analysis section: the forces of its droppers (and steady arms, with
+        ``steady_arm_force_N``) and the envelope of its contact-wire nodes are recorded
+        (:class:`~ocl_sim.solve.recording.SectionRecord`); None: nothing of it.
+    steady_arm_force_N
+        Vertical force of every steady arm at rest [N] (``Equilibrium.steady_arm_force_N``),
+        with ``support_points`` at the steady arms (``ocl_sim.run.geometry.support_points``).
     progress
         Called with the fraction done, about a hundred times.
     keep_system
@@ -295,14 +304,14 @@ def simulate(
         coef, line, pant, track, factor, aset, u_rest, H0, with_velocity=monitor is not None
     )
     state = StepState.start(const, u, F, active, slack, Fp_start)
-    rec = Recorder(line, track, pant.n, n_steps, support_points, probes)
+    rec = Recorder(line, track, pant.n, n_steps, support_points, probes, section_m)
     rec.record(0, u, F, state.z, slack.size)
 
     t_loop = _time.perf_counter()
     _time_loop(const, state, rec, t, progress, monitor)
     loop_s = _time.perf_counter() - t_loop
     return Simulation(
-        series=rec.series(model, pantographs, pant, H0, t, xs),
+        series=rec.series(model, pantographs, pant, H0, t, xs, R, steady_arm_force_N),
         n_dof=line.n + pant.n,
         n_steps=n_steps,
         wall_s=_time.perf_counter() - t_wall,

@@ -4,7 +4,10 @@
 contact wires' height at the contact points and the displacement of the recorded points
 (supports and probes of the contact wire); :meth:`Recorder.series` turns them into a
 :class:`~ocl_sim.results.timeseries.TimeSeries` (per pantograph: the sum over the wires it
-touches, and the force-weighted contact-point height).
+touches, and the force-weighted contact-point height). Over the analysis section it also keeps
+the force of every dropper and steady arm at every step (the loads of a fatigue check) and the
+envelope of the contact wire's displacement at every node (9.3: the lowest point is
+"calculated during the simulation run"), see :class:`SectionRecord`.
 """
 
 from __future__ import annotations
@@ -21,7 +24,7 @@ from ocl_sim.solve.contact import ContactTrack, contact_wires
 from ocl_sim.solve.line_system import LineSystem, PantographStack
 from ocl_sim.solve.settings import PantographInput
 
-__all__ = ["Point", "Recorder"]
+__all__ = ["Point", "Recorder", "SectionRecord", "dropper_force_N"]
 
 #: A recorded point: ``(name, wire index, x_m)``.
 Point = tuple[str, int, float]
@@ -32,6 +35,81 @@ def _rows(line: LineSystem, points: Sequence[Point]):
         return np.zeros((0, 4), dtype=np.intp), np.zeros((0, 4))
     ds, Ns = zip(*(line.point_rows(wi, [x]) for _, wi, x in points), strict=True)
     return np.concatenate(ds), np.concatenate(Ns)
+
+
+def dropper_force_N(
+    tension_N: NDArray[np.float64],
+    stiffness_tension_N_m: NDArray[np.float64],
+    stiffness_compression_N_m: NDArray[np.float64],
+    elongation_m: NDArray[np.float64],
+) -> NDArray[np.float64]:
+    """Axial force of droppers from their elongation: the bilinear law of the solver.
+
+    ``T = R + k_t·Δ`` while ``T ≥ 0`` (taut), ``(k_c/k_t)·T`` below (slack: the compression
+    stiffness ``k_c`` of Table A.1 / A.2), tension positive; ``Δ`` is the upper minus the lower
+    end's displacement from rest (:class:`~ocl_sim.solve.active_set.ActiveSet` uses the same law).
+
+    Parameters
+    ----------
+    tension_N, stiffness_tension_N_m, stiffness_compression_N_m
+        Static tension ``R`` [N] and the stiffnesses [N/m] of each dropper, shape ``(n_d,)``.
+    elongation_m
+        ``Δ`` [m], shape ``(n_d, n_t)``.
+
+    Returns
+    -------
+    ndarray
+        Force [N], shape ``(n_d, n_t)``.
+    """
+    R, kt, kc = (
+        np.asarray(a, dtype=float)[:, None]
+        for a in (tension_N, stiffness_tension_N_m, stiffness_compression_N_m)
+    )
+    T = R + kt * np.asarray(elongation_m, dtype=float)
+    return np.where(T >= 0.0, T, (kc / kt) * T)
+
+
+class SectionRecord:
+    """What the time loop keeps of the analysis section beyond the recorded points.
+
+    * the elongation of every dropper whose chainage lies in the section;
+    * per node of the contact wires in the section, the lowest and highest displacement from
+      rest and the step of the lowest (unfiltered: an envelope, not a history).
+    """
+
+    def __init__(self, line: LineSystem, section_m: tuple[float, float] | None, n_steps: int):
+        model = line.model
+        lo, hi = section_m if section_m is not None else (np.inf, -np.inf)
+        self.section_m = (float(lo), float(hi))
+        d = model.droppers
+        self.droppers = np.flatnonzero((d.x_m >= lo - 1e-9) & (d.x_m <= hi + 1e-9))
+        self.d_up = line.dropper_upper[self.droppers]
+        self.d_low = line.dropper_lower[self.droppers]
+        self.elongation = np.zeros((self.droppers.size, n_steps + 1))
+        idx, x, wire = [], [], []
+        for j in contact_wires(model):
+            w = model.wires[j]
+            keep = (w.x_m >= lo - 1e-9) & (w.x_m <= hi + 1e-9)
+            idx.append(line.index[w.dof_w[keep]])
+            x.append(w.x_m[keep])
+            wire.append(np.full(int(keep.sum()), j, dtype=np.intp))
+        self.node_idx = np.concatenate(idx) if idx else np.zeros(0, dtype=np.intp)
+        self.node_x_m = np.concatenate(x) if x else np.zeros(0)
+        self.node_wire = np.concatenate(wire) if wire else np.zeros(0, dtype=np.intp)
+        self.w_min = np.full(self.node_idx.size, np.inf)
+        self.w_max = np.full(self.node_idx.size, -np.inf)
+        self.step_min = np.zeros(self.node_idx.size, dtype=np.intp)
+
+    def record(self, i: int, ue: NDArray) -> None:
+        """Step ``i``: ``ue`` in solver numbering with the ground entry (0 for fixed DOFs)."""
+        if self.droppers.size:
+            np.subtract(ue[self.d_up], ue[self.d_low], out=self.elongation[:, i])
+        if self.node_idx.size:
+            w = ue[self.node_idx]
+            lower = w < self.w_min
+            self.w_min[lower] = w[lower]
+            self.step_min[lower] = i
+            np.maximum(self.w_max, w, out=self.w_max)
 
 
 class Recorder:
@@ -45,8 +123,10 @@ class Recorder:
         n_steps: int,
         support_points: Sequence[Point],
         probes: Sequence[Point],
+        section_m: tuple[float, float] | None = None,
     ) -> None:
         self.track = track
+        self.section = SectionRecord(line, section_m, n_steps)
         self.support_points = list(support_points)
         self.probes = list(probes)
         sup_dofs, sup_N = _rows(line, self.support_points)
@@ -81,6 +161,7 @@ class Recorder:
         if self.prb_dofs.size:
             self.prb[i] = np.einsum("sk,sk->s", self.prb_N, ue[self.prb_dofs])
         self.n_slack[i] = n_slack
+        self.section.record(i, ue)
 
     def series(
         self,
@@ -90,8 +171,16 @@ class Recorder:
         H_ref: NDArray[np.float64],
         t: NDArray[np.float64],
         xs: NDArray[np.float64],
+        dropper_tension_N: NDArray[np.float64],
+        steady_arm_force_N: NDArray[np.float64] | None = None,
     ) -> TimeSeries:
         """The time histories; ``H_ref`` the absolute head heights at the static start.
+
+        ``dropper_tension_N``: the static tension of every dropper (forces of the section's
+        droppers, :func:`dropper_force_N`); ``steady_arm_force_N``: the vertical force of every
+        steady arm at rest (upwards positive, ``Equilibrium.steady_arm_force_N``), to which the
+        registration stiffness adds ``−k·w`` (the arm's force histories of the section; none
+        without it).
 
         Raises
         ------
@@ -113,6 +202,11 @@ class Recorder:
         with np.errstate(invalid="ignore", divide="ignore"):
             weighted = np.nansum(Fq * np.nan_to_num(wire_h), axis=2) / Fsum
         contact_h = np.where(Fsum > 0.0, weighted, head_h)
+        rest_q = self.track.static_height_m.reshape(n_steps + 1, n_p, n_w)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            rest_w = np.nansum(Fq * np.nan_to_num(rest_q), axis=2) / Fsum
+            rest_any = np.nanmean(np.where(np.isfinite(rest_q), rest_q, np.nan), axis=2)
+        rest_h = np.where(Fsum > 0.0, rest_w, rest_any)
         sp_, pr = self.support_points, self.probes
         return TimeSeries(
             time_s=t,
@@ -133,4 +227,44 @@ class Recorder:
             probe_names=tuple(s[0] for s in pr),
             probe_x_m=np.array([s[2] for s in pr], dtype=float),
             probe_displacement_m=self.prb.T.copy(),
+            contact_point_rest_height_m=rest_h.T.copy(),
+            **self._section_series(model, t, dropper_tension_N, steady_arm_force_N),
         )
+
+    def _section_series(self, model: Model, t, R, V0) -> dict:
+        sec, d = self.section, model.droppers
+        sel = sec.droppers
+        names = [model.tension_lengths[int(d.tension_length[i])].name for i in sel]
+        out = {
+            "dropper_names": tuple(
+                f"{tl}/{int(d.span[i]) + 1}/{int(d.index[i])}"
+                + (f"/cw{int(d.cw[i]) + 1}" if d.cw[i] else "")
+                for tl, i in zip(names, sel, strict=True)
+            ),
+            "dropper_x_m": d.x_m[sel].astype(float),
+            "dropper_force_N": dropper_force_N(
+                np.asarray(R, dtype=float)[sel],
+                d.stiffness_tension_N_m[sel],
+                d.stiffness_compression_N_m[sel],
+                sec.elongation,
+            ),
+            "envelope_x_m": sec.node_x_m.copy(),
+            "envelope_wire": tuple(model.wires[int(j)].name for j in sec.node_wire),
+            "envelope_min_m": np.where(np.isfinite(sec.w_min), sec.w_min, np.nan),
+            "envelope_max_m": np.where(np.isfinite(sec.w_max), sec.w_max, np.nan),
+            "envelope_min_time_s": t[sec.step_min].astype(float),
+        }
+        sa = model.steady_arms
+        sup_x = np.array([p[2] for p in self.support_points], dtype=float)
+        arms = sup_x.size == sa.x_m.size and np.allclose(sup_x, sa.x_m)
+        if V0 is not None and arms:
+            lo, hi = sec.section_m
+            keep = np.flatnonzero((sa.x_m >= lo - 1e-9) & (sa.x_m <= hi + 1e-9))
+            w = self.sup.T[keep]
+            out |= {
+                "steady_arm_names": tuple(self.support_points[k][0] for k in keep),
+                "steady_arm_x_m": sa.x_m[keep].astype(float),
+                "steady_arm_force_N": np.asarray(V0, dtype=float)[keep, None]
+                - sa.stiffness_N_m[keep, None] * w,
+            }
+        return out

@@ -23,7 +23,7 @@ from typing import Annotated, Any
 
 from pydantic import AfterValidator, Field, field_validator, model_validator
 
-from ocl_sim.results.contract import PantographResult
+from ocl_sim.results.pantograph_results import PantographResult
 from ocl_sim.spec.base import StrictModel
 
 __all__ = ["METRICS", "FieldPath", "SweepFile", "SweepSpec", "parse_field_path"]
@@ -98,7 +98,7 @@ def _check_metric(name: str) -> str:
 
 
 #: Fields of a pantograph's results that are no column of ``summary.csv``: identity, lists and
-#: tables, and the mean displacement of the lowest stage.
+#: tables, a location, and the mean displacement of the lowest stage.
 _NOT_METRICS = frozenset(
     {
         "index",
@@ -109,10 +109,12 @@ _NOT_METRICS = frozenset(
         "histogram",
         "n_samples",
         "mean_lowest_stage_mm",
+        "max_contact_point_upward_x_m",
+        "spans",
     }
 )
 #: The per-pantograph numbers of ``summary.json`` that ``summary.csv`` lists as ``p<i>.<name>``:
-#: fields of :class:`~ocl_sim.results.contract.PantographResult`, in their order.
+#: fields of :class:`~ocl_sim.results.pantograph_results.PantographResult`, in their order.
 METRICS = tuple(k for k in PantographResult.model_fields if k not in _NOT_METRICS)
 
 #: A field path of the scenario language (see :func:`parse_field_path`).

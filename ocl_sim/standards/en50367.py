@@ -99,6 +99,13 @@ class En50367Criteria:
     sigma_max_factor: float
     max_force_N: float
     contact_loss_limits: tuple[SpeedLimit, ...]
+    statistical_min_N: float = 0.0
+    """Lower limit of F_m − 3σ [N], strict (``statistical_minimum``; limit not in sources)."""
+    steady_arm_uplift_factor: float = 2.0
+    """Factor on the uplift at the supports against the steady arm's clearance
+    (``steady_arm_uplift``; informative, EN 50119 not among our sources)."""
+    locations: dict[str, str] | None = None
+    """Source and location of each entry (``"003, Section 5 …"``), by entry name."""
 
 
 def en50367_criteria() -> En50367Criteria:
@@ -124,6 +131,19 @@ def en50367_criteria() -> En50367Criteria:
             record(SpeedLimit, lim, keys={"value": "max_pct"})
             for lim in d["contact_loss"]["limits"]
         ),
+        statistical_min_N=float(d["statistical_minimum"]["min_N"]),
+        steady_arm_uplift_factor=float(d["steady_arm_uplift"]["factor_of_uplift"]),
+        locations={
+            key: f"source {d[key]['source']}, {d[key]['location']}"
+            for key in (
+                "mean_force_max",
+                "sigma_max",
+                "max_force",
+                "contact_loss",
+                "statistical_minimum",
+                "steady_arm_uplift",
+            )
+        },
     )
 
 

@@ -86,10 +86,44 @@ contact_loss:
     - "The source speaks of 'contact loss'; whether EN 50367 phrases this criterion as
       percentage of contact loss or of arcing cannot be checked from our sources."
 
+# ---------------------------------------------------------------------------------------------
+# Checks the acceptance target makes whose LIMIT no source of ours states (informative; the
+# reason for each is given). They are kept here so that every number the checks use is in one
+# file with where it comes from.
+# ---------------------------------------------------------------------------------------------
+statistical_minimum:
+  source: "000"
+  location: "seed 000 (prEN 50318 draft), 3.9 and its Note 1"
+  quote: "value of contact force represented by F_m - 3 sigma ... In case of a Gaussian
+    distribution 99,865 % of all contact forces will be higher than the statistical minimum."
+  min_N: 0.0
+  strict: true   # F_m - 3 sigma > 0: the statistical minimum must be positive
+  limit_in_sources: false
+  notes:
+    - "The definition is in seed 000; the limit (> 0, contact kept in 99.865 % of a Gaussian
+      force) is not quoted by any of our sources as an EN 50367 value: the check is the
+      physical reading of the definition. It is implied by sigma <= 0.3 F_m
+      (then F_m - 3 sigma >= 0.1 F_m > 0) and is shown for completeness."
+
+steady_arm_uplift:
+  source: "002"
+  location: "seed 002, Section 5 (validation outputs): 'a large value may cause the steady arm
+    to hit the registration arm'"
+  factor_of_uplift: 2.0   # 2 x maximum uplift at the support <= the steady arm's free movement
+  limit_in_sources: false
+  notes:
+    - "Seed 002 says why the uplift at the supports matters (the steady arm may hit the
+      registration arm), which makes the user's clearance (catenary.steady_arm.
+      uplift_clearance_mm) the limit. The factor 2 on the simulated uplift is the design
+      margin of EN 50119 as commonly applied; EN 50119 is not among our sources, so the factor
+      is informative and stated here, not read."
+
 not_in_sources:
   - "Mean contact force law for DC systems (e.g. 1,5 kV / 3 kV): not given by any of our sources."
   - "Minimum contact force or statistical minimum (F_m - 3 sigma) criterion of EN 50367: the
     F_m - 3 sigma definition appears in the prEN 50318 draft (seed 000, 3.9) but no EN 50367
-    limit on it is in our sources."
+    limit on it is in our sources (see statistical_minimum above for the check made)."
+  - "Lower limit of the mean contact force (EN 50367 gives a band; our sources only the
+    maximum): the acceptance check of F_m has an upper limit only."
   - "Speed-dependent variants of the sigma and maximum force limits: not in our sources."
-  - "Uplift limits at the steady arm: not in our sources."
+  - "Uplift limits at the steady arm: not in our sources (see steady_arm_uplift above)."

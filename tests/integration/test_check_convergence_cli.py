@@ -11,7 +11,7 @@ from typer.testing import CliRunner
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.batch.convergence import CONVERGENCE_KEYS, changes, halved
 from ocl_sim.cli import app
-from ocl_sim.results.contract import PantographResult
+from ocl_sim.results.pantograph_results import PantographResult
 from ocl_sim.results.summary import read_summary
 
 runner = CliRunner()

@@ -18,8 +18,10 @@ def test_a_full_column_cache_is_a_solver_error_with_advice(monkeypatch):
     monkeypatch.setattr(prepare, "pantograph_inputs", lambda *a, **k: [])
     prep = SimpleNamespace(
         scenario=None,
-        equilibrium=SimpleNamespace(model=None, dropper_reference_tension_N=None, w_m=None),
-        plan=SimpleNamespace(speed_m_s=1.0, duration_s=1.0),
+        equilibrium=SimpleNamespace(
+            model=None, dropper_reference_tension_N=None, w_m=None, steady_arm_force_N=None
+        ),
+        plan=SimpleNamespace(speed_m_s=1.0, duration_s=1.0, section_m=(0.0, 1.0)),
         settings=None,
         supports=[],
         probes=[],

@@ -971,7 +971,9 @@ def _digest(name: str) -> str:
 # comparison (seed texts present) and then update the digest.
 PINNED_DIGESTS = {
     source.EN50318_FILE: "b5c8abb4bf01b57a",
-    source.EN50367_FILE: "3b0228fecfd1d78e",
+    # en50367.yaml: statistical_minimum (min_N 0) and steady_arm_uplift (factor 2) added for
+    # the acceptance target; neither is a transcribed table value (docs/acceptance.md)
+    source.EN50367_FILE: "cdc0e392949d2097",
 }
 
 
