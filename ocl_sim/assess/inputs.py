@@ -13,6 +13,7 @@ from pathlib import Path
 
 from ocl_sim.assess.plausibility import plausibility_problems
 from ocl_sim.errors import ScenarioError
+from ocl_sim.model.layout import expand_layouts
 from ocl_sim.spec.files import LoadedScenario, check_component_file, check_document, rule_lines
 from ocl_sim.spec.kinds import kind_of_file
 from ocl_sim.spec.loader import load_document
@@ -30,7 +31,7 @@ def validate_document(doc: LoadedDocument) -> Scenario:
     ScenarioError
         With one ``file:line:col: field.path: message`` line per problem.
     """
-    scenario = check_document(doc)
+    scenario = expand_layouts(check_document(doc))  # generated tension lengths written out
     problems = plausibility_problems(scenario)
     if problems:
         raise ScenarioError(rule_lines(doc, problems))

@@ -30,6 +30,7 @@ from ocl_sim.model.geometry import (
     expand_span,
     uniform_tension_length,
 )
+from ocl_sim.model.layout import expand_catenary
 from ocl_sim.model.model import Model
 from ocl_sim.spec.catenary import (
     CatenarySpec,
@@ -236,7 +237,8 @@ def catenary_layouts(cat: CatenarySpec) -> list[TensionLengthLayout]:
                 stagger_m=getattr(u, "cw_stagger_m", None),
             )
         ]
-    return [_tension_length(tl, cat.dropper_tables) for tl in cat.tension_lengths]
+    tls = expand_catenary(cat).tension_lengths  # generated tension lengths written out
+    return [_tension_length(tl, cat.dropper_tables) for tl in tls]
 
 
 def compile_catenary(

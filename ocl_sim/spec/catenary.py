@@ -212,21 +212,128 @@ class SpanSpec(StrictModel):
     label: str | None = None
 
 
+class RepeatedSpanSpec(StrictModel):
+    """``count`` identical spans of ``length_m``."""
+
+    length_m: PositiveFloat
+    count: Annotated[int, Field(ge=1, le=10_000)]
+
+
+class GradientZoneSpec(StrictModel):
+    """A contact-wire gradient over consecutive spans of a generated tension length.
+
+    Over spans ``first_span`` … ``last_span`` (counted from 1) the contact-wire height at the
+    supports changes linearly, ``permille`` ‰ of each span's length (positive: rising with
+    chainage); the system height stays ``encumbrance_m``. A simple form: no transition spans.
+    """
+
+    permille: FiniteFloat
+    first_span: Annotated[int, Field(ge=1)]
+    last_span: Annotated[int, Field(ge=1)]
+
+    @model_validator(mode="after")
+    def _ordered(self) -> "GradientZoneSpec":
+        if self.last_span < self.first_span:
+            raise ValueError(
+                f"last_span {self.last_span} is before first_span {self.first_span}, "
+                "expected last_span >= first_span"
+            )
+        return self
+
+
+class TensionLengthLayoutSpec(StrictModel):
+    """Compact description of one tension length; ``model/layout.py`` generates its supports.
+
+    Supports at ``start_x_m`` and after each span, contact wire at ``contact_wire_height_m``
+    (or following ``gradient``), messenger ``encumbrance_m`` above it, stagger alternating
+    ``+cw_stagger_m, −cw_stagger_m, …`` from the first support, and the dropper table
+    ``droppers`` in every span (docs/scenarios.md "Generated tension lengths").
+    """
+
+    spans: RepeatedSpanSpec | None = None
+    """Identical spans: ``{length_m, count}``."""
+    span_lengths_m: Annotated[list[PositiveFloat], Field(min_length=1)] | None = None
+    """Span lengths in chainage order [m] (instead of ``spans``)."""
+    start_x_m: FiniteFloat = 0.0
+    """Chainage of the first support [m]."""
+    contact_wire_height_m: FiniteFloat = 0.0
+    """Contact-wire height at the first support (and every support outside a gradient) [m]."""
+    gradient: GradientZoneSpec | None = None
+    encumbrance_m: PositiveFloat
+    """System height at the supports: messenger minus contact-wire height [m]."""
+    cw_stagger_m: NonNegativeFloat | None = None
+    """Contact-wire stagger, alternating ±value from support to support [m]."""
+    droppers: str | None = None
+    """Name of a table in ``catenary.dropper_tables`` used in every span; none: no droppers."""
+
+    @model_validator(mode="after")
+    def _one_span_form(self) -> "TensionLengthLayoutSpec":
+        if (self.spans is None) == (self.span_lengths_m is None):
+            raise ValueError("give exactly one of spans ({length_m, count}) and span_lengths_m")
+        n = self.n_spans
+        if self.gradient is not None and self.gradient.last_span > n:
+            raise ValueError(
+                f"gradient.last_span is {self.gradient.last_span} for {n} spans, "
+                f"expected at most {n}"
+            )
+        return self
+
+    @property
+    def n_spans(self) -> int:
+        """Number of spans as written."""
+        return self.spans.count if self.spans is not None else len(self.span_lengths_m)
+
+    @property
+    def span_list_m(self) -> list[float]:
+        """The span lengths as written, one entry a span [m]."""
+        if self.spans is not None:
+            return [self.spans.length_m] * self.spans.count
+        return list(self.span_lengths_m)
+
+
 class TensionLengthSpec(StrictModel):
-    """A tension length: wires anchored at its first and last support."""
+    """A tension length: wires anchored at its first and last support.
+
+    Give its ``supports`` and ``spans`` one by one, or a compact ``layout``.
+    """
 
     name: Annotated[str, Field(min_length=1)]
-    supports: Annotated[list[SupportSpec], Field(min_length=2)]
-    spans: Annotated[list[SpanSpec], Field(min_length=1)]
+    supports: Annotated[list[SupportSpec], Field(min_length=2)] | None = None
+    spans: Annotated[list[SpanSpec], Field(min_length=1)] | None = None
+    layout: TensionLengthLayoutSpec | None = None
 
     @model_validator(mode="after")
     def _spans_match_supports(self) -> "TensionLengthSpec":
+        given = (self.supports is not None, self.spans is not None)
+        if self.layout is not None:
+            if any(given):
+                raise ValueError("give either supports and spans or layout, not both")
+            return self
+        if not all(given):
+            raise ValueError("give either supports and spans or layout")
         if len(self.spans) != len(self.supports) - 1:
             raise ValueError(
                 f"{len(self.spans)} spans for {len(self.supports)} supports, "
                 f"expected {len(self.supports) - 1}"
             )
         return self
+
+    @property
+    def n_spans(self) -> int:
+        """Number of spans, written out or in the layout."""
+        return self.layout.n_spans if self.layout is not None else len(self.spans)
+
+    @property
+    def n_supports(self) -> int:
+        """Number of supports, written out or in the layout (one more than spans)."""
+        return self.n_spans + 1
+
+    def support_x_m(self, number: int) -> float:
+        """Chainage of support ``number`` (from 1) as written: its ``x_m``, or in a layout
+        ``start_x_m`` plus the lengths of the spans before it [m]."""
+        if self.layout is None:
+            return self.supports[number - 1].x_m
+        return self.layout.start_x_m + sum(self.layout.span_list_m[: number - 1])
 
 
 class CatenarySpec(StrictModel):

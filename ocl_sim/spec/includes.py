@@ -8,6 +8,10 @@ file named on the command line), inside the shipped scenario and component libra
 (:func:`ocl_sim.paths.scenarios_dir`), or inside a folder listed in the environment variable
 :data:`INCLUDE_PATH_ENV` (``OCL_SIM_INCLUDE_PATH``, folders separated by ``os.pathsep``); paths
 are compared after symbolic links are resolved (:func:`include_roots`, :func:`include_path`).
+
+``include: ocl:NAME`` names a component of the shipped library instead of a path (``NAME`` as
+``ocl list --components`` prints it, ``.yaml`` optional): it works from a scenario in any folder
+and from an installed wheel (:func:`library_path`, :mod:`ocl_sim.spec.library`).
 """
 
 import os
@@ -18,6 +22,7 @@ from typing import Any
 from ocl_sim.errors import ScenarioError
 from ocl_sim.paths import scenarios_dir
 from ocl_sim.spec.budget import MAX_INCLUDES, Budget
+from ocl_sim.spec.library import LIBRARY_PREFIX, components_dir, nearest_component_names
 from ocl_sim.spec.locations import Loc, Mark, display_path, format_loc
 from ocl_sim.spec.reading import os_reason
 from ocl_sim.spec.text import has_control, short_repr
@@ -88,6 +93,8 @@ def include_target(value: Any, where: Mark, loc: Loc, budget: Budget) -> str:
 def include_path(file: Path, target: str, roots: tuple[Path, ...], where: Mark, loc: Loc) -> Path:
     """The resolved path ``target`` names from ``file``; an error if it lies outside ``roots``."""
     here = include_prefix(where, loc)
+    if target.startswith(LIBRARY_PREFIX):
+        return library_path(target[len(LIBRARY_PREFIX) :], where, loc)
     try:
         path = (file.parent / Path(target).expanduser()).resolve()
     except RuntimeError:  # Python < 3.13: a symbolic link loop
@@ -105,6 +112,50 @@ def include_path(file: Path, target: str, roots: tuple[Path, ...], where: Mark, 
             f"{here}include {short_repr(target)} is outside the scenario's folder "
             f"({display_path(roots[0])}) and the shipped library, expected a file "
             f"inside them or in a folder listed in {INCLUDE_PATH_ENV}"
+        )
+    return path
+
+
+def library_path(name: str, where: Mark, loc: Loc) -> Path:
+    """The file of the shipped component ``name`` (``include: ocl:NAME``).
+
+    Parameters
+    ----------
+    name
+        The name after ``ocl:``, e.g. ``pantographs/annexA_ac`` (``.yaml`` optional).
+    where, loc
+        Where the value was written and the field path of the including mapping.
+
+    Returns
+    -------
+    Path
+        The resolved file inside :func:`ocl_sim.spec.library.components_dir`.
+
+    Raises
+    ------
+    ScenarioError
+        If the name leads out of the library or names no shipped component (the message lists
+        the nearest names).
+    """
+    here = include_prefix(where, loc)
+    shown = short_repr(LIBRARY_PREFIX + name)
+    stem = name.strip().removesuffix(".yaml")
+    root = components_dir().resolve()
+    try:
+        path = (root / f"{stem}.yaml").resolve()
+    except (OSError, RuntimeError, ValueError):
+        path = None
+    if path is not None and not path.is_relative_to(root):
+        raise ScenarioError(
+            f"{here}include {shown} is outside the shipped component library "
+            f"({display_path(root)}), expected the name of a shipped component "
+            "(ocl list --components)"
+        )
+    if path is None or not stem or not path.is_file():
+        nearest = ", ".join(nearest_component_names(stem))
+        raise ScenarioError(
+            f"{here}no shipped component {short_repr(stem)}, expected one of: {nearest}, … "
+            "(ocl list --components)"
         )
     return path
 

@@ -126,6 +126,9 @@ def catenary_problems(cat: CatenarySpec, base: Loc = ("catenary",)) -> Iterator[
         if tl.name in names:
             yield ((*tloc, "name"), f"duplicate tension length name {tl.name!r}, expected unique")
         names.add(tl.name)
+        if tl.layout is not None:
+            yield from _layout_problems(cat, tl.layout, (*tloc, "layout"))
+            continue
         for s in range(1, len(tl.supports)):
             if tl.supports[s].x_m <= tl.supports[s - 1].x_m:
                 yield ((*tloc, "supports", s, "x_m"), "support chainages must increase strictly")
@@ -171,12 +174,34 @@ def catenary_problems(cat: CatenarySpec, base: Loc = ("catenary",)) -> Iterator[
                         )
 
 
+def _layout_problems(cat: CatenarySpec, layout, loc: Loc) -> Iterator[Problem]:
+    """A generated tension length: its dropper table exists and fits every span length."""
+    if layout.droppers is None:
+        return
+    table = cat.dropper_tables.get(layout.droppers)
+    if table is None:
+        known = ", ".join(sorted(cat.dropper_tables)) or "none defined"
+        yield (
+            (*loc, "droppers"),
+            f"unknown dropper table {layout.droppers!r}, expected one of: {known}",
+        )
+        return
+    for length in sorted(set(layout.span_list_m)):
+        yield from _table_in_span(table, length, (*loc, "droppers"), layout.droppers)
+    if table.upper_wire is not None and "stitch" in table.upper_wire:
+        yield (
+            (*loc, "droppers"),
+            f"dropper table {layout.droppers}: a layout has no stitch wires, expected "
+            "messenger droppers (or supports and spans written out)",
+        )
+
+
 def line_extent_m(cat: CatenarySpec) -> tuple[float, float]:
     """Chainage of the first and last support of the whole line [m]."""
     if cat.uniform is not None:
         return 0.0, cat.uniform.span_length_m * cat.uniform.n_spans
-    starts = [tl.supports[0].x_m for tl in cat.tension_lengths]
-    ends = [tl.supports[-1].x_m for tl in cat.tension_lengths]
+    starts = [tl.support_x_m(1) for tl in cat.tension_lengths]
+    ends = [tl.support_x_m(tl.n_supports) for tl in cat.tension_lengths]
     return min(starts), max(ends)
 
 
@@ -262,16 +287,16 @@ def scenario_problems(sc: Scenario) -> list[Problem]:
                         f"{ref.tension_length!r}, expected one of: {', '.join(tls)}",
                     )
                 )
-            elif ref.support > len(tl.supports):
+            elif ref.support > tl.n_supports:
                 problems.append(
                     (
                         (*sloc, end, "support"),
                         f"tension length {tl.name} has "
-                        f"{len(tl.supports)} supports, got support {ref.support}",
+                        f"{tl.n_supports} supports, got support {ref.support}",
                     )
                 )
             else:
-                xs.append(tl.supports[ref.support - 1].x_m)
+                xs.append(tl.support_x_m(ref.support))
         if len(xs) == 2 and xs[1] <= xs[0]:
             problems.append((sloc, "the section's end support must lie after its start support"))
     static = sc.validation.static
@@ -287,7 +312,7 @@ def scenario_problems(sc: Scenario) -> list[Problem]:
         tls = {tl.name: tl for tl in cat.tension_lengths or []}
         for j, ref in enumerate(static.spans):
             tl = tls.get(ref.tension_length)
-            if tl is None or ref.span > len(tl.spans):
+            if tl is None or ref.span > tl.n_spans:
                 problems.append(
                     (
                         ("validation", "static", "spans", j),
