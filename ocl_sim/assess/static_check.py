@@ -3,7 +3,9 @@
 ``run_static_check(scenario)`` compiles the line, solves the initial equilibrium and the static
 uplift, and compares one span (the middle span of a uniform line, or the spans the scenario
 names) with a reference table (A.2, A.3, A.4 or B.46) using the tolerances of Table 1. Every
-number from the standard comes from :mod:`ocl_sim.standards.static_tables`.
+number from the standard comes from :mod:`ocl_sim.standards.static_tables`. The design outputs
+that ``ocl static`` writes for every line, with or without a table, are
+:mod:`ocl_sim.assess.design_outputs`.
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ import numpy as np
 
 from ocl_sim.errors import ModelError, SolverError
 from ocl_sim.model.compile import compile_model
-from ocl_sim.solve.equilibrium import solve_equilibrium
+from ocl_sim.solve.equilibrium import Equilibrium, solve_equilibrium
 from ocl_sim.solve.static import SpanPoint, SpanStatics, span_statics
 from ocl_sim.spec.scenario import Scenario
 from ocl_sim.standards.static_tables import (
@@ -23,7 +25,7 @@ from ocl_sim.standards.static_tables import (
     static_tolerances,
 )
 
-__all__ = ["POSITION_MATCH_M", "run_static_check", "statics_result"]
+__all__ = ["POSITION_MATCH_M", "run_static_check", "solve_line", "statics_result"]
 
 #: A computed point and a reference point are the same point if this close [m] (the tables
 #: print positions to the millimetre).
@@ -152,13 +154,34 @@ def _match(p: SpanPoint, r: StaticPoint, x0: float, table: str) -> None:
         )
 
 
-def run_static_check(scenario: Scenario) -> dict:
+def solve_line(scenario: Scenario) -> Equilibrium:
+    """Compile the scenario's line and solve its initial equilibrium (7.3, Annex B.1).
+
+    Raises
+    ------
+    ModelError
+        If the data the form finding needs are missing.
+    SolverError
+        If the equilibrium cannot be solved (e.g. a dropper in compression).
+    """
+    try:
+        return solve_equilibrium(compile_model(scenario))
+    except ValueError as exc:
+        raise ModelError(f"static equilibrium of {scenario.name}: {exc}") from exc
+    except (RuntimeError, np.linalg.LinAlgError) as exc:
+        raise SolverError(f"static solve of {scenario.name}: {exc}") from exc
+
+
+def run_static_check(scenario: Scenario, equilibrium: Equilibrium | None = None) -> dict:
     """Static check of clause 7.3 against Table 1 and the scenario's reference table.
 
     Parameters
     ----------
     scenario
         A validated scenario with ``validation.static`` set.
+    equilibrium
+        The initial equilibrium of the scenario's model (:func:`solve_line`); solved here
+        where not given.
 
     Returns
     -------
@@ -187,7 +210,8 @@ def run_static_check(scenario: Scenario) -> dict:
             "validation.static is not set, expected a reference table (A.2, A.3, A.4 or B.46)"
         )
     ref = static_reference(target.table)
-    model = compile_model(scenario)
+    eq = solve_line(scenario) if equilibrium is None else equilibrium
+    model = eq.model
     tl_name, spans = _checked_spans(scenario, model)
     if len(ref.spans) not in (1, len(spans)):
         raise ModelError(
@@ -195,7 +219,6 @@ def run_static_check(scenario: Scenario) -> dict:
             f"{len(spans)}"
         )
     try:
-        eq = solve_equilibrium(model)
         res = span_statics(
             model,
             tl_name,

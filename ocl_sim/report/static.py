@@ -1,6 +1,7 @@
 """The static check of clause 7.3 in the results: the static check's own results folder
-(``static.json`` and ``static.html``, ``ocl static``) and the static result shown in a run's
-report (:func:`static_for_report`)."""
+(``static.json`` and ``static.html``, ``ocl static``: the design outputs of any line and, with a
+reference table, the checks of Table 1) and the static result shown in a run's report
+(:func:`static_for_report`)."""
 
 from __future__ import annotations
 
@@ -15,6 +16,7 @@ from ocl_sim.assess.static_check import run_static_check, statics_result
 from ocl_sim.errors import OclError
 from ocl_sim.model.compile import compile_model
 from ocl_sim.report.plots import elasticity_svg
+from ocl_sim.report.static_plots import rest_height_svg, section_elasticity_svg
 from ocl_sim.report.templating import environment
 from ocl_sim.results.atomic import atomic_folder
 from ocl_sim.solve.equilibrium import Equilibrium, solve_equilibrium
@@ -35,11 +37,25 @@ DEFAULT_ELASTICITY_FORCE_N = 200.0
 
 
 def render_static_html(result: dict, table: str | None) -> str:
-    """Render ``static.html`` from a static-check result (see ``ocl_sim.assess.static_check``)."""
+    """Render ``static.html`` from ``static.json``'s content (:mod:`ocl_sim.run.static`).
+
+    The checks of Table 1 and the checked span's points where a reference table was named;
+    the design outputs (dropper schedule, rest height, elasticity along the analysis section
+    and the spans' uniformity) where the result has them (docs/static.md §10).
+    """
     references = [
         (c["x_m"], c["reference"]) for c in result["checks"] if c["quantity"] == "elasticity"
     ]
-    plot = elasticity_svg(result["elasticity_curve"], result["points"], references or None)
+    plot = None
+    if "points" in result:
+        plot = elasticity_svg(result["elasticity_curve"], result["points"], references or None)
+    design = {}
+    if "elasticity" in result:
+        section = result["elasticity"]["section_m"]
+        design = {
+            "rest_plot": rest_height_svg(result["rest_height"], result["droppers"], section),
+            "section_plot": section_elasticity_svg(result["elasticity"], result["spans"]),
+        }
     return (
         environment()
         .get_template("static.html")
@@ -47,6 +63,7 @@ def render_static_html(result: dict, table: str | None) -> str:
             result=result,
             table=table or "—",
             plot=plot,
+            design=design,
             passed=sum(1 for c in result["checks"] if c["passed"]),
             tool=f"ocl-sim {__version__}",
             date=dt.datetime.now(dt.UTC).strftime("%Y-%m-%d %H:%M UTC"),
@@ -71,20 +88,48 @@ def write_static_results(result: dict, table: str | None, output_dir: Path) -> P
 
 
 def static_table_text(result: dict) -> str:
-    """The static check as a plain-text table for the terminal."""
-    lines = [
-        f"{result['scenario']}: static check (7.3, Table 1), force {result['force_N']:.0f} N, "
-        f"span {result['span']['index']} of {result['span']['tension_length']}",
-        f"{'quantity':<22}{'x [m]':>9}{'value':>10}{'reference':>11}  {'tolerance':<22}result",
-    ]
-    for c in result["checks"]:
+    """The static result as plain text for the terminal: the checks of Table 1 (where a
+    reference table was named) and the design outputs' summary per span."""
+    lines = []
+    if result["checks"]:
+        lines += [
+            f"{result['scenario']}: static check (7.3, Table 1), force {result['force_N']:.0f} N, "
+            f"span {result['span']['index']} of {result['span']['tension_length']}",
+            f"{'quantity':<22}{'x [m]':>9}{'value':>10}{'reference':>11}  {'tolerance':<22}result",
+        ]
+        for c in result["checks"]:
+            lines.append(
+                f"{c['quantity']:<22}{c['x_m']:>9.3f}{c['value']:>10.4g}{c['reference']:>11.4g}  "
+                f"{c['tolerance']:<22}{'pass' if c['passed'] else 'FAIL'}"
+            )
+    if "spans" in result:
+        lines += _design_text(result)
+    if result["checks"]:
+        passed = sum(1 for c in result["checks"] if c["passed"])
         lines.append(
-            f"{c['quantity']:<22}{c['x_m']:>9.3f}{c['value']:>10.4g}{c['reference']:>11.4g}  "
-            f"{c['tolerance']:<22}{'pass' if c['passed'] else 'FAIL'}"
+            f"verdict: {result['verdict'].upper()} ({passed}/{len(result['checks'])} passed)"
         )
-    passed = sum(1 for c in result["checks"] if c["passed"])
-    lines.append(f"verdict: {result['verdict'].upper()} ({passed}/{len(result['checks'])} passed)")
+    else:
+        lines.append("verdict: NOT ASSESSED (no reference table: validation.static is not set)")
     return "\n".join(lines)
+
+
+def _design_text(result: dict) -> list[str]:
+    e = result["elasticity"]
+    load = f"{e['force_N']:.0f} N" if e["force_N"] is not None else f"{1e3 * e['uplift_m']:g} mm"
+    lines = [
+        f"{result['scenario']}: {len(result['droppers'])} droppers; elasticity at {load} along "
+        f"the analysis section {e['section_m'][0]:.1f}–{e['section_m'][1]:.1f} m",
+        f"{'tension length':<16}{'span':>5}{'from [m]':>10}{'to [m]':>10}{'e_max [mm/N]':>14}"
+        f"{'e_min [mm/N]':>14}{'uniformity [%]':>16}",
+    ]
+    for s in result["spans"]:
+        lines.append(
+            f"{s['tension_length']:<16}{s['span']:>5}{s['x_start_m']:>10.2f}"
+            f"{s['x_end_m']:>10.2f}{s['elasticity_max_mm_N']:>14.4f}"
+            f"{s['elasticity_min_mm_N']:>14.4f}{s['uniformity_pct']:>16.1f}"
+        )
+    return lines
 
 
 def static_for_report(

@@ -24,6 +24,7 @@ from ocl_sim.results.manifest import write_manifest
 from ocl_sim.results.summary import write_summary
 from ocl_sim.results.timeseries import TimeSeries, write_timeseries
 from ocl_sim.run.mean_force import simulate_to_mean_force
+from ocl_sim.run.postprocess import contact_wire_movement
 from ocl_sim.run.prepare import prepare
 from ocl_sim.run.progress import Progress
 from ocl_sim.run.summary import build_summary
@@ -75,18 +76,16 @@ def run_scenario(loaded: LoadedScenario, output_dir: Path, progress: bool = True
     scenario = loaded.scenario
     prep = prepare(scenario)
     bar = Progress(scenario.name, progress)
-
-    def label(n: int) -> None:
-        bar.prefix = f"pass {n} " if n > 1 else ""
-
     try:
-        passage = simulate_to_mean_force(prep, progress=bar, on_pass=label)
+        passage = simulate_to_mean_force(prep, progress=bar, on_pass=bar.start_pass)
     finally:
         bar.close()
     results, forces = passage.results, passage.forces_N
     checks = assess(results, scenario)
-    summary = build_summary(loaded, prep, results, checks, forces, passage.passes)
     series = passage.simulation.series
+    summary = build_summary(
+        loaded, prep, results, checks, forces, passage.passes, contact_wire_movement(series)
+    )
     series.attributes.update(
         scenario=scenario.name,
         ocl_sim_version=__version__,

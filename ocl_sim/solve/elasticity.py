@@ -36,6 +36,8 @@ from ocl_sim.solve.equilibrium import slack_at_rest_force_N
 __all__ = ["PerturbationSolver", "Uplift"]
 
 MAX_ACTIVE_SET_ITERATIONS = 200
+#: Right-hand sides per solve in :meth:`PerturbationSolver.contact_responses`.
+RESPONSE_CHUNK = 8
 #: Dropper force [N] below which a dropper counts as slack (guards against round-off flips).
 SLACK_TOLERANCE_N = 1e-9
 
@@ -166,6 +168,21 @@ class PerturbationSolver:
         u[self.free] = u_free
         return u
 
+    def contact_responses(
+        self, contacts: Sequence[tuple[int, float]], chunk: int = RESPONSE_CHUNK
+    ) -> NDArray[np.float64]:
+        """``K⁻¹c`` of many contacts at once (columns), ``chunk`` right-hand sides a solve.
+
+        One triangular solve with many right-hand sides is much faster than as many solves of
+        one; the result is the same (:meth:`uplift`'s ``responses``).
+        """
+        out = np.empty((self.free.size, len(contacts)))
+        for a in range(0, len(contacts), chunk):
+            part = contacts[a : a + chunk]
+            C = np.stack([self.contact_vector(wi, x) for wi, x in part], axis=1)
+            out[:, a : a + len(part)] = self._lu.solve(C)
+        return out
+
     # -- the uplift ------------------------------------------------------------------------
     def uplift(
         self,
@@ -173,6 +190,7 @@ class PerturbationSolver:
         *,
         force_N: float | None = None,
         uplift_m: float | None = None,
+        responses: NDArray[np.float64] | None = None,
     ) -> Uplift:
         """Static uplift by a vertical force at a contact point, with slack droppers.
 
@@ -187,6 +205,9 @@ class PerturbationSolver:
             Total upward force [N].
         uplift_m
             Target uplift [m].
+        responses
+            ``K⁻¹c`` of each contact (columns, in the order of ``contacts``) where already
+            solved (:meth:`contact_responses`); solved here if not given.
 
         Returns
         -------
@@ -195,7 +216,10 @@ class PerturbationSolver:
         if (force_N is None) == (uplift_m is None):
             raise ValueError("give exactly one of force_N and uplift_m")
         sparse_c = [self._contact(wi, x) for wi, x in contacts]
-        Y = np.stack([self.solve(self.contact_vector(wi, x)) for wi, x in contacts], axis=1)
+        if responses is None:
+            Y = np.stack([self.solve(self.contact_vector(wi, x)) for wi, x in contacts], axis=1)
+        else:
+            Y = np.asarray(responses, dtype=float).reshape(self.free.size, len(contacts))
         n_c = Y.shape[1]
 
         def at_contacts(V: NDArray[np.float64]) -> NDArray[np.float64]:
