@@ -94,7 +94,7 @@ def validate(
 def show(
     scenario: Annotated[Path, typer.Argument(help="Scenario file.")],
 ) -> None:
-    """Print the fully resolved scenario (includes merged, defaults filled) as YAML."""
+    """Print the fully resolved scenario (includes merged, defaults filled, layouts generated)."""
     from ocl_sim.assess.inputs import load_scenario
     from ocl_sim.spec.files import resolved_yaml
 
@@ -115,8 +115,17 @@ def schema(
 
 
 @app.command(name="list")
-def list_scenarios() -> None:
-    """List the scenarios shipped with the tool."""
+def list_scenarios(
+    components: Annotated[
+        bool, typer.Option("--components", help="List the shipped components (include: ocl:NAME).")
+    ] = False,
+) -> None:
+    """List the scenarios shipped with the tool (or, with --components, its components)."""
+    if components:
+        from ocl_sim.spec.library import components_listing
+
+        typer.echo(components_listing(), nl=False)
+        return
     root = scenarios_dir()
     for path in sorted(root.glob("*.yaml")):
         try:
@@ -156,24 +165,25 @@ def static(
         "results"
     ),
 ) -> None:
-    """Static check (clause 7.3, Table 1): equilibrium, dropper lengths and elasticity.
+    """Static design outputs and check (clause 7.3): equilibrium, droppers, elasticity.
 
-    Writes OUTPUT/<scenario name>/static.json and static.html; exit status 0 when every check
-    passes, 1 when one fails.
+    Writes OUTPUT/<scenario name>/static.json and static.html for any line: the dropper
+    schedule, the contact-wire height at rest and the elasticity along the analysis section with
+    each span's uniformity; the checks of Table 1 where validation.static names a reference
+    table. Exit status 0 when every check passes or none is made, 1 when one fails.
     """
     from ocl_sim.assess.inputs import load_scenario
-    from ocl_sim.assess.static_check import run_static_check
     from ocl_sim.report.static import static_table_text, write_static_results
     from ocl_sim.results.atomic import check_output_folder
+    from ocl_sim.run.static import run_static
 
     loaded = _call(load_scenario, scenario)
     _call(check_output_folder, output, [loaded.scenario.name])
-    result = _call(run_static_check, loaded.scenario)
-    target = loaded.scenario.validation.static
-    folder = write_static_results(result, target.table if target else None, output)
+    result = _call(run_static, loaded.scenario)
+    folder = write_static_results(result, result["table"], output)
     typer.echo(static_table_text(result))
     typer.echo(f"wrote {folder / 'static.json'} and static.html")
-    raise typer.Exit(0 if result["verdict"] == "pass" else 1)
+    raise typer.Exit(1 if result["verdict"] == "fail" else 0)
 
 
 @app.command()
@@ -226,6 +236,9 @@ def run(
 @app.command()
 def report(
     run_dirs: Annotated[list[Path], typer.Argument(help="Run folders written by ocl run.")],
+    pdf: Annotated[
+        bool, typer.Option("--pdf", help="Also print report.pdf beside it (headless Chromium).")
+    ] = False,
 ) -> None:
     """Render report.html of finished runs again from their own files (no simulation).
 
@@ -233,10 +246,15 @@ def report(
     unchanged: each file must have the SHA-256 recorded in the folder's manifest.json, and
     summary.json the structure of docs/results.md. Every folder is checked before any is
     written. Exit status 0, or 2 for a folder that is not a complete, unchanged run folder
-    (one line per problem; nothing is written).
+    (one line per problem; nothing is written). With --pdf, report.pdf is printed from it by
+    headless Chromium (chromium, chromium-browser or google-chrome on PATH; none found: exit 2,
+    nothing written).
     """
-    from ocl_sim.run.rerender import rerender_report, verify_run_folder
+    from ocl_sim.report.pdf import require_chromium
+    from ocl_sim.run.rerender import report_pdf, rerender_report, verify_run_folder
 
+    if pdf:
+        _call(require_chromium)
     refused = []
     for run_dir in run_dirs:
         try:
@@ -249,6 +267,8 @@ def report(
         raise typer.Exit(max(exc.exit_code for exc in refused))
     for run_dir in run_dirs:
         typer.echo(f"wrote {_call(rerender_report, run_dir)}")
+        if pdf:
+            typer.echo(f"wrote {_call(report_pdf, run_dir)}")
     raise typer.Exit(0)
 
 

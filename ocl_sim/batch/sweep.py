@@ -6,8 +6,9 @@ cases by :mod:`ocl_sim.batch.plan`) and writes ``OUT/<sweep name>/``:
 * ``<case id>/``: the full ``ocl run`` results of each case (written atomically by the
   pipeline, or from the bytes a remote worker sent back: :mod:`ocl_sim.batch.executors`);
 * ``summary.csv``: one row per case (:mod:`ocl_sim.batch.table`);
-* ``index.html``: that table and plots of chosen metrics against the varied fields
-  (:mod:`ocl_sim.report.sweep_index`);
+* ``index.html``: that table, the combined plot of the contact force with its limits, plots of
+  chosen metrics against the varied fields and the cases' advisories, which are also printed
+  once each on stderr (:mod:`ocl_sim.report.sweep_index`);
 * ``sweep.json``: the manifest (cases, cache keys, timings), written last: it marks the sweep
   complete.
 
@@ -34,7 +35,7 @@ from ocl_sim.batch.cases import batch_cases
 from ocl_sim.batch.executors import Outcome, Progress, complete_result, default_jobs, execute
 from ocl_sim.batch.plan import Sweep
 from ocl_sim.batch.table import csv_text, summary_of, summary_rows
-from ocl_sim.report.sweep_index import render_index
+from ocl_sim.report.sweep_index import case_advisories, render_index
 from ocl_sim.results.atomic import check_output_folder, write_text_atomic
 from ocl_sim.results.locks import TEMP_NAME, clean_stale, pid_alive
 from ocl_sim.spec.files import LoadedScenario
@@ -79,6 +80,14 @@ def _clean(root: Path) -> None:
             shutil.rmtree(p, ignore_errors=True)
         elif (m := _PART.match(p.name)) and not pid_alive(int(m["pid"])):
             p.unlink(missing_ok=True)
+
+
+def _print_advisories(summaries: dict, stream) -> None:
+    """Each distinct advisory of the cases on ``stream`` (stderr), once, with its cases — as
+    ``ocl run`` prints a run's (``note: …``); index.html lists them too."""
+    for a in case_advisories(summaries):
+        stream.write(f"note: {a['text']} (cases: {', '.join(a['cases'])})\n")
+    stream.flush()
 
 
 def _where(executor: str, address: str | None, workers: int) -> str:
@@ -143,7 +152,11 @@ def run_sweep(
     rows, columns = summary_rows(sweep, root, ordered)
     write_text_atomic(root / "summary.csv", csv_text(rows, columns))
     spec, base = sweep.spec, display_path(sweep.base)
-    index = render_index(spec.name, spec.description, base, rows, columns, sweep.varied, spec.plots)
+    summaries = {o.id: o.summary for o in ordered if o.summary is not None}
+    _print_advisories(summaries, stream)
+    index = render_index(
+        spec.name, spec.description, base, rows, columns, sweep.varied, spec.plots, summaries
+    )
     write_text_atomic(root / "index.html", index)
     result = SweepResult(root, ordered, time.perf_counter() - t0)
     manifest = {

@@ -14,7 +14,13 @@ import numpy as np
 
 from ocl_sim.post.bands import amplitude_spectrum
 from ocl_sim.post.filters import butterworth_lowpass
-from ocl_sim.report import plots
+from ocl_sim.report import line_plots, plots
+from ocl_sim.report.limits import force_limits, uplift_clearance
+from ocl_sim.report.passing import (
+    mean_dropper_spacing_m,
+    passing_frequencies,
+    section_span_lengths_m,
+)
 from ocl_sim.results.contract import Summary
 
 __all__ = ["MAX_PLOT_POINTS", "decimate", "report_figures"]
@@ -46,10 +52,18 @@ def _section_mask(x: np.ndarray, section: tuple[float, float]) -> np.ndarray:
     return (x >= section[0] - 1e-9) & (x <= section[1] + 1e-9)
 
 
-def report_figures(summary: Summary, series, scenario, static: dict | None) -> dict[str, str]:
+def report_figures(
+    summary: Summary,
+    series,
+    scenario,
+    static: dict | None,
+    model=None,
+    rest: tuple | None = None,
+) -> dict[str, Any]:
     """The inline SVG plots of ``report.html``, by name (``contact_force``, ``histogram``,
-    ``spectrum``, ``uplift``, ``contact_point_height`` and, with a static result,
-    ``elasticity``).
+    ``spectrum``, ``uplift``, ``contact_point_height``; ``spans`` where the summary has
+    statistics per span; ``elasticity`` with a static result), and ``passing``: the passing
+    frequencies marked on the spectrum (:func:`ocl_sim.report.passing.passing_frequencies`).
 
     Parameters
     ----------
@@ -62,6 +76,11 @@ def report_figures(summary: Summary, series, scenario, static: dict | None) -> d
     static
         The static result shown in the report (:func:`ocl_sim.report.static.static_for_report`),
         or None.
+    model
+        The compiled model (droppers and spans: dropper marks, passing frequencies), or None.
+    rest
+        ``(x_m, height_m)`` of the contact wire at rest
+        (:func:`ocl_sim.solve.design.rest_height`), or None.
     """
     flt = scenario.analysis.filter
     dt_s = series.dt_s
@@ -79,8 +98,18 @@ def report_figures(summary: Summary, series, scenario, static: dict | None) -> d
         Ff = lowpass(F)
         xs, raw = decimate(x, F)
         xf, filt = decimate(x, Ff)
+        p = summary.pantographs[i]
         force_traces.append(
-            {"label": labels[i], "x_m": xs, "raw_N": raw, "filtered_x_m": xf, "filtered_N": filt}
+            {
+                "label": labels[i],
+                "x_m": xs,
+                "raw_N": raw,
+                "filtered_x_m": xf,
+                "filtered_N": filt,
+                "limits": force_limits(summary.checks, p.index),
+                "mean_N": _nan(p.mean_N),
+                "std_N": _nan(p.std_N),
+            }
         )
         h = 1e3 * lowpass(np.asarray(series.contact_point_height_m[i], dtype=float))
         xh, hh = decimate(x, h)
@@ -92,7 +121,6 @@ def report_figures(summary: Summary, series, scenario, static: dict | None) -> d
         else:
             f_Hz, amp = np.zeros(0), np.zeros(0)
         keep = f_Hz <= 25.0
-        p = summary.pantographs[i]
         spectra.append(
             {
                 "label": labels[i],
@@ -119,22 +147,48 @@ def report_figures(summary: Summary, series, scenario, static: dict | None) -> d
         {
             "label": label,
             "points": [
-                (u.x_m, u.uplift_mm)
+                (u.label or u.support, u.x_m, u.uplift_mm)
                 for u in p.uplift_at_supports
                 if u.uplift_mm is not None and np.isfinite(u.uplift_mm)
             ],
         }
         for label, p in zip(labels, summary.pantographs, strict=True)
     ]
-    out = {
-        "contact_force": plots.contact_force_svg(
+    clearance = next(
+        (c for p in summary.pantographs if (c := uplift_clearance(summary.checks, p.index))), None
+    )
+    dropper_x, passing = np.zeros(0), []
+    if model is not None:
+        d = model.droppers
+        dropper_x = np.unique(np.round(np.asarray(d.x_m, dtype=float)[np.asarray(d.cw) == 0], 3))
+        passing = passing_frequencies(
+            summary.speed_kmh,
+            section_span_lengths_m(model, section),
+            mean_dropper_spacing_m(d, section),
+        )
+    rest_mm = None
+    if rest is not None:
+        xr, hr = decimate(np.asarray(rest[0], dtype=float), 1e3 * np.asarray(rest[1], dtype=float))
+        rest_mm = (xr, hr)
+    out: dict[str, Any] = {
+        "contact_force": line_plots.contact_force_svg(
             force_traces, supports_x, section, float(flt.cutoff_Hz)
         ),
         "histogram": plots.force_histogram_svg(histograms),
-        "spectrum": plots.force_spectrum_svg(spectra),
-        "uplift": plots.support_uplift_svg(uplifts, section),
-        "contact_point_height": plots.contact_point_height_svg(height_traces, supports_x, section),
+        "spectrum": plots.force_spectrum_svg(spectra, passing=passing),
+        "uplift": line_plots.support_uplift_svg(uplifts, clearance),
+        "contact_point_height": line_plots.contact_point_height_svg(
+            height_traces, supports_x, section, dropper_x, rest_mm
+        ),
+        "passing": passing,
+        "clearance": clearance,
     }
+    span_rows = [
+        {"label": label, "rows": [r.model_dump() for r in p.spans]}
+        for label, p in zip(labels, summary.pantographs, strict=True)
+    ]
+    if any(r["rows"] for r in span_rows):
+        out["spans"] = line_plots.span_statistics_svg(span_rows)
     if static is not None and static.get("elasticity_curve"):
         references = [
             (c["x_m"], c["reference"])

@@ -61,26 +61,34 @@ _COLOURS = ("#1f4e79", "#c55a11", "#548235", "#7030a0", "#bf9000", "#2f5597")
 _SECTION_COLOUR = "#fff2cc"
 
 
-def _finish(fig, ax, xlabel: str, ylabel: str, legend_loc: str = "upper right") -> str:
-    """Label the axes, grid, legend, tight layout: the common end of the report's line plots."""
+def finish(
+    fig, ax, xlabel: str, ylabel: str, legend_loc: str = "upper right", below: bool = False
+) -> str:
+    """Label the axes, grid, legend, tight layout: the common end of the report's line plots.
+
+    ``below``: the legend under the axes (outside them), where it would cover the data.
+    """
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc=legend_loc)
+    if below:
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=1)
+    else:
+        ax.legend(fontsize=7, loc=legend_loc)
     fig.tight_layout()
     return figure_svg(fig)
 
 
-def _colour(i: int) -> str:
+def colour(i: int) -> str:
     return _COLOURS[i % len(_COLOURS)]
 
 
-def _shade_section(ax, section_m: tuple[float, float] | None) -> None:
+def shade_section(ax, section_m: tuple[float, float] | None) -> None:
     if section_m is not None:
         ax.axvspan(section_m[0], section_m[1], color=_SECTION_COLOUR, zorder=0, lw=0)
 
 
-def _mark_supports(ax, support_x_m) -> None:
+def mark_supports(ax, support_x_m) -> None:
     """Supports inside the current x range: dotted lines and ▲ on the axis (call last)."""
     lo, hi = ax.get_xlim()
     xs = [float(x) for x in support_x_m if lo <= float(x) <= hi]
@@ -100,7 +108,7 @@ def _mark_supports(ax, support_x_m) -> None:
     ax.set_xlim(lo, hi)
 
 
-def _xlim_to_data(ax, traces: list[dict]) -> None:
+def xlim_to_data(ax, traces: list[dict]) -> None:
     lo = [float(np.min(t["x_m"])) for t in traces if len(t["x_m"])]
     hi = [float(np.max(t["x_m"])) for t in traces if len(t["x_m"])]
     if lo and hi and max(hi) > min(lo):
@@ -108,49 +116,42 @@ def _xlim_to_data(ax, traces: list[dict]) -> None:
         ax.set_xlim(min(lo) - pad, max(hi) + pad)
 
 
-def contact_force_svg(
-    traces: list[dict],
-    support_x_m,
-    section_m: tuple[float, float],
-    cutoff_Hz: float,
-) -> str:
-    """Contact force against chainage, one panel per pantograph.
+def histogram_figure(histograms: list[dict]):
+    """The figure of :func:`force_histogram_svg` (open; the tests read its axes).
 
-    Parameters
-    ----------
-    traces
-        One dict per pantograph: ``label``, ``x_m``, ``raw_N`` (unfiltered) and
-        ``filtered_N`` (low-pass, at ``filtered_x_m`` if given, else at ``x_m``).
-    support_x_m
-        Chainages of the supports (dotted vertical lines).
-    section_m
-        The analysis section (shaded).
-    cutoff_Hz
-        Cut-off of the low-pass filter (legend).
+    The vertical axis reaches 10 % above the tallest bar and the legend lies under the axes,
+    so no bar runs off the top or hides under the legend.
     """
-    n = max(len(traces), 1)
-    fig, axes = plt.subplots(n, 1, figsize=(7.2, 2.3 * n + 0.4), squeeze=False, sharex=True)
-    for i, (ax, tr) in enumerate(zip(axes[:, 0], traces, strict=False)):
-        _shade_section(ax, section_m)
-        ax.plot(tr["x_m"], tr["raw_N"], color="#b0b0b0", lw=0.4, label="unfiltered")
-        ax.plot(
-            tr.get("filtered_x_m", tr["x_m"]),
-            tr["filtered_N"],
-            color=_colour(i),
-            lw=0.8,
-            label=f"low-pass {cutoff_Hz:g} Hz",
+    fig, ax = plt.subplots(figsize=(7.2, 3.4))
+    top = 0.0
+    for i, h in enumerate(histograms):
+        edges = np.asarray(h["edges_N"], dtype=float)
+        counts = np.asarray(h["counts"], dtype=float)
+        if edges.size < 2 or counts.sum() <= 0:
+            continue
+        share = 100.0 * counts / counts.sum()
+        top = max(top, float(share.max()))
+        ax.stairs(
+            share,
+            edges,
+            color=colour(i),
+            lw=1.2,
+            fill=False,
+            label=(
+                f"{h['label']}: skewness {h['skewness']:.3f}, "
+                f"excess kurtosis {h['excess_kurtosis']:.3f}"
+            ),
         )
-        _xlim_to_data(ax, traces)
-        _mark_supports(ax, support_x_m)
-        ax.set_ylabel("contact force [N]")
-        ax.set_title(tr["label"], fontsize=9, loc="left")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=7, loc="upper right", ncol=2)
-    axes[-1, 0].set_xlabel(
-        "chainage of the contact point [m] (shaded: analysis section, ▲ and dotted: supports)"
-    )
+        if np.isfinite(h["mean_N"]):
+            ax.axvline(h["mean_N"], color=colour(i), lw=0.8, ls="--")
+    ax.set_ylim(0.0, 1.1 * top if top > 0 else 1.0)
+    ax.set_xlabel("contact force (low-pass) [N]   (dashed: mean)")
+    ax.set_ylabel("share of samples [%]")
+    ax.grid(alpha=0.3)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.22))
     fig.tight_layout()
-    return figure_svg(fig)
+    return fig
 
 
 def force_histogram_svg(histograms: list[dict]) -> str:
@@ -162,31 +163,15 @@ def force_histogram_svg(histograms: list[dict]) -> str:
         One dict per pantograph: ``label``, ``edges_N``, ``counts``, ``mean_N``, ``std_N``,
         ``skewness``, ``excess_kurtosis``.
     """
-    fig, ax = plt.subplots(figsize=(7.2, 3.2))
-
-    for i, h in enumerate(histograms):
-        edges = np.asarray(h["edges_N"], dtype=float)
-        counts = np.asarray(h["counts"], dtype=float)
-        if edges.size < 2 or counts.sum() <= 0:
-            continue
-        share = 100.0 * counts / counts.sum()
-        ax.stairs(
-            share,
-            edges,
-            color=_colour(i),
-            lw=1.2,
-            fill=False,
-            label=(
-                f"{h['label']}: skewness {h['skewness']:.3f}, "
-                f"excess kurtosis {h['excess_kurtosis']:.3f}"
-            ),
-        )
-        if np.isfinite(h["mean_N"]):
-            ax.axvline(h["mean_N"], color=_colour(i), lw=0.8, ls="--")
-    return _finish(fig, ax, "contact force (low-pass) [N]   (dashed: mean)", "share of samples [%]")
+    return figure_svg(histogram_figure(histograms))
 
 
-def force_spectrum_svg(spectra: list[dict], split_Hz: float = 5.0, top_Hz: float = 20.0) -> str:
+def force_spectrum_svg(
+    spectra: list[dict],
+    split_Hz: float = 5.0,
+    top_Hz: float = 20.0,
+    passing: list[dict] | None = None,
+) -> str:
     """One-sided amplitude spectrum of the contact force in the analysis section (9.2, 11.4).
 
     Parameters
@@ -196,8 +181,11 @@ def force_spectrum_svg(spectra: list[dict], split_Hz: float = 5.0, top_Hz: float
         ``std_5_20_N``.
     split_Hz, top_Hz
         The bands 0–``split_Hz`` and ``split_Hz``–``top_Hz`` (shaded differently).
+    passing
+        Passing frequencies to mark: dicts ``f_Hz``, ``label`` and ``gid`` (the SVG id of the
+        mark), e.g. the span-passing frequency v/L and the dropper-passing frequency v/d.
     """
-    fig, ax = plt.subplots(figsize=(7.2, 3.2))
+    fig, ax = plt.subplots(figsize=(7.2, 3.4))
     ax.axvspan(0.0, split_Hz, color="#deebf7", zorder=0, lw=0)
     ax.axvspan(split_Hz, top_Hz, color="#fbe5d6", zorder=0, lw=0)
     ax.axvline(split_Hz, color="#555555", lw=0.8, ls="--")
@@ -206,69 +194,25 @@ def force_spectrum_svg(spectra: list[dict], split_Hz: float = 5.0, top_Hz: float
         ax.plot(
             s["f_Hz"],
             s["amplitude_N"],
-            color=_colour(i),
+            color=colour(i),
             lw=0.9,
             label=(
                 f"{s['label']}: σ 0–{split_Hz:g} Hz {s['std_0_5_N']:.1f} N, "
                 f"σ {split_Hz:g}–{top_Hz:g} Hz {s['std_5_20_N']:.1f} N"
             ),
         )
-    ax.set_xlim(0.0, 1.25 * top_Hz)
+    x_max = 1.25 * top_Hz
+    for k, mark in enumerate(passing or []):
+        f = float(mark["f_Hz"])
+        if not (np.isfinite(f) and 0.0 < f <= x_max):
+            continue
+        style = ("-.", ":")[k % 2]
+        ax.axvline(f, color="#202020", lw=1.0, ls=style, label=mark["label"], gid=mark["gid"])
+        for h in (2, 3):  # the harmonics inside the plot, thinner and unlabelled
+            if h * f <= x_max:
+                ax.axvline(h * f, color="#202020", lw=0.5, ls=style)
+    ax.set_xlim(0.0, x_max)
     xlabel = (
         f"frequency [Hz]   (blue: 0–{split_Hz:g} Hz band, orange: {split_Hz:g}–{top_Hz:g} Hz band)"
     )
-    return _finish(fig, ax, xlabel, "amplitude [N]")
-
-
-def support_uplift_svg(uplifts: list[dict], section_m: tuple[float, float] | None = None) -> str:
-    """Maximum uplift of the contact wire at each support of the section, per pantograph (9.3).
-
-    Parameters
-    ----------
-    uplifts
-        One dict per pantograph: ``label`` and ``points``, a list of ``(x_m, uplift_mm)``.
-    section_m
-        The analysis section (shaded).
-    """
-    fig, ax = plt.subplots(figsize=(7.2, 3.0))
-    _shade_section(ax, section_m)
-    n = max(len(uplifts), 1)
-    for i, u in enumerate(uplifts):
-        if not u["points"]:
-            continue
-        xs, ys = zip(*u["points"], strict=True)
-        offset = (i - (n - 1) / 2) * 1.2
-        ax.vlines([x + offset for x in xs], 0.0, ys, color=_colour(i), lw=2.0)
-        ax.plot([x + offset for x in xs], ys, "o", color=_colour(i), ms=4, label=u["label"])
-    ax.set_ylim(bottom=0.0)
-    return _finish(
-        fig, ax, "chainage of the support [m]", "max. uplift at support [mm]", "lower right"
-    )
-
-
-def contact_point_height_svg(
-    traces: list[dict], support_x_m, section_m: tuple[float, float]
-) -> str:
-    """Height of the contact point (low-pass) against chainage, per pantograph (9.4, 10.2).
-
-    Parameters
-    ----------
-    traces
-        One dict per pantograph: ``label``, ``x_m``, ``height_mm``.
-    support_x_m
-        Chainages of the supports (dotted vertical lines).
-    section_m
-        The analysis section (shaded).
-    """
-    fig, ax = plt.subplots(figsize=(7.2, 3.0))
-    _shade_section(ax, section_m)
-    for i, tr in enumerate(traces):
-        ax.plot(tr["x_m"], tr["height_mm"], color=_colour(i), lw=0.8, label=tr["label"])
-    _xlim_to_data(ax, traces)
-    _mark_supports(ax, support_x_m)
-    return _finish(
-        fig,
-        ax,
-        "chainage of the contact point [m] (shaded: analysis section, ▲: supports)",
-        "contact point height [mm]",
-    )
+    return finish(fig, ax, xlabel, "amplitude [N]", below=bool(passing))

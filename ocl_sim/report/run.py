@@ -1,4 +1,5 @@
-"""The HTML validation report of a run: ``report.html`` in every run folder.
+"""The HTML report of a run: ``report.html`` in every run folder ("Assessment report" for the
+acceptance of a line, "Validation report" for the standard's cases).
 
 One self-contained file rendered with Jinja2 from ``templates/report.html``: inline CSS, plots
 as inline SVG (:mod:`ocl_sim.report.figures`, drawn by :mod:`ocl_sim.report.plots`), no
@@ -7,8 +8,9 @@ in ``docs/report.md``.
 
 :func:`render_run_report` is called by :func:`ocl_sim.run.run.run_scenario` inside the atomic
 write of the run folder; everything it needs is what the run already computed (the summary,
-the time histories, the compiled model); the static check of clause 7.3 (elasticity curve) is
-computed here (:func:`ocl_sim.report.static.static_for_report`).
+the time histories, the compiled model and its equilibrium); the static check of clause 7.3
+(elasticity curve) is computed here (:func:`ocl_sim.report.static.static_for_report`), the
+height of the wire at rest read off the equilibrium (:func:`ocl_sim.solve.design.rest_height`).
 """
 
 from __future__ import annotations
@@ -17,15 +19,19 @@ from typing import Any
 
 import numpy as np
 
+from ocl_sim.assess.acceptance import ACCEPTANCE_NOTE
 from ocl_sim.assess.checks import shown_decimals
 from ocl_sim.model.summary import model_summary
 from ocl_sim.report.figures import report_figures
 from ocl_sim.report.identity import now_utc, tool_identity
 from ocl_sim.report.static import static_for_report
 from ocl_sim.report.templating import environment
+from ocl_sim.report.text import INFORMATIVE_NOTE, report_title
 from ocl_sim.results.contract import Check, Summary
+from ocl_sim.solve.design import rest_height
 
 __all__ = [
+    "MOVEMENT_ROWS",
     "QUANTITY_LABELS",
     "STATISTICS_ROWS",
     "limits_text",
@@ -52,6 +58,13 @@ STATISTICS_ROWS = (
     ("max_uplift_support_mm", "maximum uplift at a support [mm]", "%.1f"),
 )
 
+#: Rows of the movements of clause 9.4 (shown where the summary has them): key, label, format.
+#: The downward movement of the contact wire (9.3) is one for the run: ``Summary.contact_wire``.
+MOVEMENT_ROWS = (
+    ("max_contact_point_upward_mm", "maximum upward movement of the contact point [mm]", "%.1f"),
+    ("max_contact_point_upward_x_m", "… at chainage [m]", "%.1f"),
+)
+
 #: Readable names of the quantities of the checks.
 QUANTITY_LABELS = {
     "mean_force_N": "mean contact force F<sub>m</sub> [N]",
@@ -65,6 +78,7 @@ QUANTITY_LABELS = {
     "max_uplift_support_mm": "maximum uplift at a support [mm]",
     "max_uplift_mm": "maximum uplift at a support [mm]",
     "contact_loss_pct": "contact loss [%]",
+    "stat_min_force_N": "statistical minimum F<sub>m</sub> − 3σ [N]",
     "contact_wire_position": "contact wire position (pre-sag) [mm]",
     "elasticity": "elasticity [mm/N]",
     "dropper_length": "dropper length [m]",
@@ -153,8 +167,12 @@ def report_context(
     static: dict | None = None,
     static_note: str = "",
     date: str | None = None,
+    rest: tuple | None = None,
 ) -> dict[str, Any]:
     """Everything ``templates/report.html`` shows (plain data and inline SVG strings).
+
+    ``rest``: ``(x_m, height_m)`` of the contact wire at rest, drawn under the contact-point
+    height (:func:`ocl_sim.solve.design.rest_height`); None draws none.
 
     ``summary`` is handed to the template as it is (``s.pantographs``, ``p[key]`` for the keys of
     :data:`STATISTICS_ROWS`: Jinja reads attributes); the rows of the checks table are dicts,
@@ -169,6 +187,7 @@ def report_context(
                 "limits": limits_text(c),
                 "shown_format": f"%.{shown_decimals(c)}f",
                 "rounded_only": c.passed and not c.passed_strict,
+                "informative": c.informative,
             }
         )
     static_rows = []
@@ -176,8 +195,12 @@ def report_context(
         for c in static.get("checks", []):
             static_rows.append({**c, "label": QUANTITY_LABELS.get(c["quantity"], c["quantity"])})
     tables = sorted({c.clause for c in summary.checks})
+    if summary.target == "acceptance":  # one source for all: its clauses are in the table
+        tables = ["acceptance values of EN 50367 as quoted by our sources, informative"]
     target = scenario.validation.dynamic
+    plots = report_figures(summary, series, scenario, static, model=model, rest=rest)
     return {
+        "title": report_title(summary.target),
         "summary": summary,
         "scenario": scenario,
         "description": scenario.description or "",
@@ -188,8 +211,16 @@ def report_context(
         "filter": summary.filter,
         "bands": scenario.analysis.bands,
         "section_kind": scenario.analysis.section.kind,
-        "plots": report_figures(summary, series, scenario, static),
+        "plots": plots,
+        "passing": plots["passing"],
+        "clearance": plots["clearance"],
         "statistics_rows": STATISTICS_ROWS,
+        "movement_rows": _movement_rows(summary),
+        "contact_wire": summary.contact_wire,
+        "span_tables": _span_tables(summary),
+        "informative": [c for c in check_rows if c["informative"]],
+        "informative_note": INFORMATIVE_NOTE,
+        "acceptance_note": ACCEPTANCE_NOTE,
         "checks": check_rows,
         "checks_passed": summary.checks_passed,
         "checks_passed_strict": summary.checks_passed_strict,
@@ -206,6 +237,25 @@ def report_context(
     }
 
 
+def _movement_rows(summary: Summary) -> list[tuple[str, list[Any], str]]:
+    """The rows of :data:`MOVEMENT_ROWS` that some pantograph has: label, values, format."""
+    rows = []
+    for key, label, spec in MOVEMENT_ROWS:
+        values = [getattr(p, key) for p in summary.pantographs]
+        if any(v is not None for v in values):
+            rows.append((label, values, spec))
+    return rows
+
+
+def _span_tables(summary: Summary) -> list[dict[str, Any]]:
+    """Per pantograph with statistics per span: its index and rows (``x_start_m``, …)."""
+    out = []
+    for p in summary.pantographs:
+        if p.spans:
+            out.append({"index": p.index, "rows": [s.model_dump() for s in p.spans]})
+    return out
+
+
 def limits_text(c: Check) -> str:
     """The range of a check as the report prints it: ``31.9 to 34.8``, ``≤ 0``, ``143``."""
     lo, hi = c.lower, c.upper
@@ -213,6 +263,8 @@ def limits_text(c: Check) -> str:
         return f"≤ {hi:g}"
     if lo is None and hi is not None:
         return f"≤ {hi:g}"
+    if c.quantity == "stat_min_force_N" and hi is None and lo is not None:
+        return f"> {lo:g}"  # F_m − 3σ > 0: the acceptance check is strict
     if hi is None and lo is not None:
         return f"≥ {lo:g}"
     if lo == hi:
@@ -248,6 +300,7 @@ def render_run_report(
     """
     scenario = loaded.scenario
     static, note = static_for_report(scenario, prep.equilibrium)
+    rest = rest_height(prep.equilibrium)
     ctx = report_context(
         summary,
         series,
@@ -256,6 +309,7 @@ def render_run_report(
         static=static,
         static_note=note,
         date=date,
+        rest=rest,
     )
     ctx["rerendered"] = rerendered
     return environment().get_template("report.html").render(**ctx)

@@ -1,5 +1,6 @@
-"""``index.html`` of a sweep: the summary table and plots of the chosen metrics against the
-varied fields (docs/sweeps.md).
+"""``index.html`` of a sweep: the summary table, the combined plot of the contact force with
+its limits, plots of the chosen metrics against the varied fields, and the cases' advisories
+(docs/sweeps.md).
 
 Plain data in (the rows and columns of ``summary.csv`` as :mod:`ocl_sim.batch.table` makes
 them), HTML out; rendered with the template ``sweep_index.html``.
@@ -16,9 +17,11 @@ from typing import Any
 
 from ocl_sim import __version__
 from ocl_sim.report.plots import figure_svg, plt
+from ocl_sim.report.sweep_plots import axis_label, combined_plots
 from ocl_sim.report.templating import environment
+from ocl_sim.results.contract import Summary
 
-__all__ = ["metric_plots", "render_index"]
+__all__ = ["case_advisories", "metric_plots", "render_index", "x_field_of"]
 
 
 def _number(value: Any) -> bool:
@@ -36,6 +39,21 @@ def _shown(value: Any) -> str:
     return str(value)
 
 
+def x_field_of(rows: list[dict[str, Any]], varied: Sequence[str]) -> str | None:
+    """The first varied field whose values are numbers in every row, or None."""
+    return next((p for p in varied if all(_number(r[p]) for r in rows)), None)
+
+
+def case_advisories(summaries: dict[str, Summary]) -> list[dict[str, Any]]:
+    """Each distinct advisory of the cases (``run.advisories``), once, with the cases it
+    concerns, in the order the advisories first appear: dicts ``text`` and ``cases``."""
+    out: dict[str, list[str]] = {}
+    for case, s in summaries.items():
+        for text in s.run.advisories:
+            out.setdefault(text, []).append(case)
+    return [{"text": t, "cases": cases} for t, cases in out.items()]
+
+
 def metric_plots(
     rows: list[dict[str, Any]],
     columns: Sequence[str],
@@ -50,7 +68,7 @@ def metric_plots(
     ok = [r for r in rows if r["status"] == "ok" and r["verdict"] != ""]
     if not ok:
         return []
-    x_field = next((p for p in varied if all(_number(r[p]) for r in rows)), None)
+    x_field = x_field_of(rows, varied)
     others = [p for p in varied if p != x_field]
     pants = sorted({int(c.split(".")[0][1:]) for c in columns if re.match(r"p\d+\.", c)})
     plots = []
@@ -74,12 +92,18 @@ def metric_plots(
                 xs, ys = zip(*pts, strict=True)
                 ax.plot(xs, ys, "o-", ms=4, lw=1.3, label=label)
         ax.ticklabel_format(axis="y", useOffset=False)
-        ax.set_xlabel(x_field or "case")
-        ax.set_ylabel(metric)
+        ax.set_xlabel(axis_label(x_field or "case"))
+        ax.set_ylabel(axis_label(metric))
         ax.grid(alpha=0.3)
         if ax.lines:
             ax.legend(fontsize=7)
-        plots.append({"metric": metric, "x": x_field or "case", "svg": figure_svg(fig)})
+        plots.append(
+            {
+                "metric": axis_label(metric),
+                "x": axis_label(x_field or "case"),
+                "svg": figure_svg(fig),
+            }
+        )
     return plots
 
 
@@ -91,9 +115,11 @@ def render_index(
     columns: Sequence[str],
     varied: Sequence[str],
     metrics: Sequence[str],
+    summaries: dict[str, Summary] | None = None,
 ) -> str:
     """``index.html``: the summary table (every column but ``error``; a row's ``_report`` links
-    its case) and :func:`metric_plots`.
+    its case), the combined plot (:func:`ocl_sim.report.sweep_plots.combined_plots`),
+    :func:`metric_plots` and the advisories of the cases (:func:`case_advisories`).
 
     Parameters
     ----------
@@ -105,8 +131,13 @@ def render_index(
         The rows and columns of ``summary.csv``.
     varied, metrics
         The fields that take more than one value, the metrics to plot (``sweep.plots``).
+    summaries
+        The summary of each case that has one, by case id (limits and advisories).
     """
     shown = [c for c in columns if c != "error"]
+    summaries = summaries or {}
+    x_field = x_field_of(rows, varied)
+    others = [p for p in varied if p != x_field]
     return (
         environment()
         .get_template("sweep_index.html")
@@ -128,6 +159,8 @@ def render_index(
                 for r in rows
             ],
             plots=metric_plots(rows, columns, varied, metrics),
+            combined=combined_plots(rows, x_field, summaries, others),
+            advisories=case_advisories(summaries),
             tool=f"ocl-sim {__version__}",
             date=dt.datetime.now(dt.UTC).strftime("%Y-%m-%d %H:%M UTC"),
         )

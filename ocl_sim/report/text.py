@@ -7,10 +7,18 @@ Read from ``summary.json`` alone (docs/results.md), so it can be written again f
 
 from __future__ import annotations
 
+from ocl_sim.assess.acceptance import ACCEPTANCE_NOTE
 from ocl_sim.assess.checks import PRECISION_RULE, shown_decimals
 from ocl_sim.results.contract import Summary
 
-__all__ = ["TEXT_FIGURES", "number_text", "report_text"]
+__all__ = ["INFORMATIVE_NOTE", "TEXT_FIGURES", "number_text", "report_text", "report_title"]
+
+#: What the limit of a check marked informative is (``Check.informative``), as both reports
+#: say it after the word "informative".
+INFORMATIVE_NOTE = (
+    "the limit is an EN 50367 value quoted second-hand by our sources "
+    "(ocl_sim/standards/en50367.yaml), not read from the standard itself."
+)
 
 #: The clause-9 outputs of ``report.txt``, in order (summary key, label); ``convergence.py``
 #: takes its labels from here.
@@ -38,11 +46,20 @@ def number_text(v: float | None, spec: str) -> str:
     return format(float("nan") if v is None else v, spec)
 
 
+def report_title(target: str | None) -> str:
+    """The report's title for the run's dynamic target (``Summary.target``): "Assessment
+    report" for the acceptance of a line, "Validation report" for the standard's cases
+    (``reference_model``, ``line_test``) and for ``none`` or an older summary without it."""
+    return "Assessment report" if target == "acceptance" else "Validation report"
+
+
 def report_text(summary: Summary) -> str:
     """A plain-text table of the results and checks (the HTML one: report/run.py)."""
     s = summary
     section = s.analysis_section_m
     lines = [
+        f"{report_title(s.target)} — {s.scenario}",
+        "",
         f"scenario {s.scenario}  speed {s.speed_kmh:g} km/h  "
         f"section {section[0]:g}-{section[1]:g} m",
         f"filter: {s.filter.note}",
@@ -64,11 +81,15 @@ def report_text(summary: Summary) -> str:
             shown = "nan" if c.shown is None else f"{c.shown:.{shown_decimals(c)}f}"
             rounded_only = c.passed and not c.passed_strict
             mark = "  <- passes only at printed precision" if rounded_only else ""
+            mark += "  (informative)" if c.informative else ""
             lines.append(
                 f"{c.quantity:<24}{c.pantograph:>5}{value:>10}{shown:>10}{rng:>20}  "
                 f"{'pass' if c.passed else 'FAIL':<9}{'pass' if c.passed_strict else 'FAIL'}" + mark
             )
-        lines += ["", PRECISION_RULE]
+        acceptance = s.target == "acceptance"
+        lines += ["", ACCEPTANCE_NOTE if acceptance else PRECISION_RULE]
+        if any(c.informative for c in s.checks):
+            lines.append(f"informative: {INFORMATIVE_NOTE}")
     lines += ["", f"verdict: {s.verdict}"]
     if s.untrustworthy_reasons:
         lines[-1] += " (the results cannot be trusted; the checks above do not count)"

@@ -12,6 +12,7 @@ was deleted. The folder must be one run's, unchanged
 every file has the SHA-256 that ``manifest.json`` records, ``summary.json`` has the structure
 of docs/results.md and the resolved scenario's SHA-256 is its ``input_sha256``. The new
 ``report.html`` replaces the old one in one rename; on any error nothing is written.
+With ``--pdf``, :func:`report_pdf` prints it to ``report.pdf`` beside it.
 """
 
 from __future__ import annotations
@@ -21,13 +22,20 @@ from pathlib import Path
 import jinja2
 
 from ocl_sim.errors import ScenarioError
+from ocl_sim.report.pdf import html_to_pdf
 from ocl_sim.report.run import render_run_report
 from ocl_sim.results.atomic import write_text_atomic
 from ocl_sim.results.manifest import BOUND_FILES
 from ocl_sim.run.folder import read_run_folder
 from ocl_sim.run.prepare import prepare
 
-__all__ = ["RUN_FILES", "render_folder_report", "rerender_report", "verify_run_folder"]
+__all__ = [
+    "RUN_FILES",
+    "render_folder_report",
+    "report_pdf",
+    "rerender_report",
+    "verify_run_folder",
+]
 
 #: Files a run folder must hold to re-render its report (besides ``manifest.json``).
 RUN_FILES = BOUND_FILES
@@ -101,3 +109,15 @@ def rerender_report(run_dir: Path, date: str | None = None) -> Path:
     target = Path(run_dir) / "report.html"
     write_text_atomic(target, html)
     return target
+
+
+def report_pdf(run_dir: Path) -> Path:
+    """Print ``run_dir/report.html`` to ``run_dir/report.pdf`` (headless Chromium,
+    :func:`ocl_sim.report.pdf.html_to_pdf`; written through a temporary file and one rename).
+
+    Raises
+    ------
+    PdfError
+        No Chromium, or it failed (exit status 2); an existing PDF stays as it was.
+    """
+    return html_to_pdf(Path(run_dir) / "report.html", Path(run_dir) / "report.pdf")

@@ -15,6 +15,12 @@ meta:
       file: "shared/seeds/003_3637278f5abeeea4.txt"
       title: "Analysis of the Pantograph-Catenary Interaction in Railway Operations"
       cites: ["CENELEC - EN 50367, 2012", "Bruni et al., 2014"]
+    "000":
+      file: "shared/seeds/000_0e96ff0f72ab75ba.txt"
+      title: "prEN 50318 draft (definitions, 3.9: statistical minimum)"
+    "002":
+      file: "shared/seeds/002_3c8706b55866c3c5.txt"
+      title: "A Parametric Study of Dynamic Response in Numerical Pantograph-Catenary Interaction Model"
 
 # ---------------------------------------------------------------------------------------------
 # Maximum mean contact force as a function of speed
@@ -93,7 +99,7 @@ contact_loss:
 # ---------------------------------------------------------------------------------------------
 statistical_minimum:
   source: "000"
-  location: "seed 000 (prEN 50318 draft), 3.9 and its Note 1"
+  location: "prEN 50318 draft, 3.9 and its Note 1"
   quote: "value of contact force represented by F_m - 3 sigma ... In case of a Gaussian
     distribution 99,865 % of all contact forces will be higher than the statistical minimum."
   min_N: 0.0
@@ -107,8 +113,8 @@ statistical_minimum:
 
 steady_arm_uplift:
   source: "002"
-  location: "seed 002, Section 5 (validation outputs): 'a large value may cause the steady arm
-    to hit the registration arm'"
+  location: "Section 5 (validation outputs): 'a large value may cause the steady arm to hit the
+    registration arm'"
   factor_of_uplift: 2.0   # 2 x maximum uplift at the support <= the steady arm's free movement
   limit_in_sources: false
   notes:

@@ -76,8 +76,15 @@ def test_a_failing_case_is_recorded_and_the_others_go_on(tmp_path):
     manifest = json.loads((root / "sweep.json").read_text(encoding="utf-8"))
     assert [c["status"] for c in manifest["cases"]] == ["ok", "error"]
     html = (root / "index.html").read_text(encoding="utf-8")
-    assert html.count("<svg") == 6 and "Failed cases" in html and "n_spans-4" in html
+    # the six metrics of sweep.plots and the combined contact-force plot
+    assert html.count("<svg") == 7 and "Failed cases" in html and "n_spans-4" in html
     assert "[2/2]" in result.output  # progress with done/total
+    # the case's advisories (its run-in is short) reach stderr and index.html, once each
+    notes = json.loads((root / "n_spans-1" / "summary.json").read_text())["run"]["advisories"]
+    assert notes
+    for note in notes:
+        assert result.output.count(f"note: {note} (cases: n_spans-1)") == 1
+        assert note in html
     # rerun: the complete case comes from the cache, the failed one is tried again
     again = runner.invoke(app, ["sweep", str(path), "-o", str(out), "--jobs", "1"])
     assert again.exit_code == 2
