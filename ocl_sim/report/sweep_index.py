@@ -44,6 +44,26 @@ def x_field_of(rows: list[dict[str, Any]], varied: Sequence[str]) -> str | None:
     return next((p for p in varied if all(_number(r[p]) for r in rows)), None)
 
 
+def grouping_fields(
+    rows: list[dict[str, Any]], x_field: str | None, varied: Sequence[str]
+) -> list[str]:
+    """The varied fields besides ``x_field`` that make separate lines on a plot against it.
+
+    A field that takes one value for each value of ``x_field`` (one ``zip``-ped with it, e.g.
+    the mean force set for each speed) moves along the line with x and makes no line of its own.
+    """
+    out = []
+    for f in varied:
+        if f == x_field:
+            continue
+        seen: dict[str, set[str]] = {}
+        for r in rows:
+            seen.setdefault(json.dumps(r.get(x_field)), set()).add(json.dumps(r.get(f)))
+        if x_field is None or any(len(v) > 1 for v in seen.values()):
+            out.append(f)
+    return out
+
+
 def case_advisories(summaries: dict[str, Summary]) -> list[dict[str, Any]]:
     """Each distinct advisory of the cases (``run.advisories``), once, with the cases it
     concerns, in the order the advisories first appear: dicts ``text`` and ``cases``."""
@@ -69,7 +89,7 @@ def metric_plots(
     if not ok:
         return []
     x_field = x_field_of(rows, varied)
-    others = [p for p in varied if p != x_field]
+    others = grouping_fields(rows, x_field, varied)
     pants = sorted({int(c.split(".")[0][1:]) for c in columns if re.match(r"p\d+\.", c)})
     plots = []
     for metric in metrics:
@@ -137,7 +157,7 @@ def render_index(
     shown = [c for c in columns if c != "error"]
     summaries = summaries or {}
     x_field = x_field_of(rows, varied)
-    others = [p for p in varied if p != x_field]
+    others = grouping_fields(rows, x_field, varied)
     return (
         environment()
         .get_template("sweep_index.html")

@@ -106,3 +106,13 @@ def test_index_has_labelled_axes_the_combined_plot_and_the_advisories():
     block = html.split('id="advisories"', 1)[1].split("</ul>", 1)[0]
     assert note in block and "(cases: v-300)" in block
     assert html.count("<svg") == 2  # the combined plot and one metric
+
+
+def test_a_field_zipped_with_x_makes_no_line_of_its_own():
+    from ocl_sim.report.sweep_index import grouping_fields
+
+    speed, force = "operation.speed_kmh", "operation.train[0].force.mean_contact_force_N"
+    zipped = [{speed: 200, force: 105}, {speed: 250, force: 125}]
+    assert grouping_fields(zipped, speed, [speed, force]) == []
+    grid = [{speed: v, force: f} for v in (200, 250) for f in (105, 125)]
+    assert grouping_fields(grid, speed, [speed, force]) == [force]
