@@ -257,19 +257,24 @@ def _span_tables(summary: Summary) -> list[dict[str, Any]]:
 
 
 def limits_text(c: Check) -> str:
-    """The range of a check as the report prints it: ``31.9 to 34.8``, ``≤ 0``, ``143``."""
+    """The range of a check as the report prints it: ``31.9 to 34.8``, ``≤ 0``, ``143``.
+
+    Limits of the validation tables print as the tables give them; the computed limits of the
+    acceptance checks (``informative``: 0.3·F_m, the mean-force law) to four significant digits.
+    """
     lo, hi = c.lower, c.upper
+    f = ".4g" if c.informative else "g"
     if c.quantity == "contact_loss_pct" and lo is not None and lo == hi:
-        return f"≤ {hi:g}"
+        return f"≤ {hi:{f}}"
     if lo is None and hi is not None:
-        return f"≤ {hi:g}"
+        return f"≤ {hi:{f}}"
     if c.quantity == "stat_min_force_N" and hi is None and lo is not None:
-        return f"> {lo:g}"  # F_m − 3σ > 0: the acceptance check is strict
+        return f"> {lo:{f}}"  # F_m − 3σ > 0: the acceptance check is strict
     if hi is None and lo is not None:
-        return f"≥ {lo:g}"
+        return f"≥ {lo:{f}}"
     if lo == hi:
-        return f"{lo:g}"
-    return f"{lo:g} to {hi:g}"
+        return f"{lo:{f}}"
+    return f"{lo:{f}} to {hi:{f}}"
 
 
 def render_run_report(

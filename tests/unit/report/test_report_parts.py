@@ -35,6 +35,16 @@ def test_limits_text():
     assert _limits("mean_force_N", 143.0, 143.0) == "143"
 
 
+def test_computed_acceptance_limits_print_to_four_digits():
+    def acceptance(quantity, lower, upper):
+        c = check_dict(quantity=quantity, lower=lower, upper=upper, informative=True)
+        return report.limits_text(Check.model_validate(c))
+
+    assert acceptance("sigma_N", None, 0.3 * 125.0004) == "≤ 37.5"
+    assert acceptance("mean_force_N", None, 130.625) == "≤ 130.6"
+    assert acceptance("stat_min_force_N", 0.0, None) == "> 0"
+
+
 def test_tool_identity():
     t = identity.tool_identity()
     assert t["name"] == "ocl-sim"
