@@ -363,32 +363,9 @@ def envelope(
     pantograph configuration, one vs several pantographs and the frequency range, and says why
     not where not. Exit status 0 within, 1 outside (also when nothing is validated), 2 bad input.
     """
-    from ocl_sim.assess.inputs import load_scenario
-    from ocl_sim.assess.validity import assess_envelope, scenario_facts
-    from ocl_sim.batch.envelope import HOW_TO_VALIDATE, validated_domains
+    from ocl_sim.batch.envelope import envelope_command
 
-    facts = _call(scenario_facts, _call(load_scenario, scenario).scenario)
-    domains, notes = _call(validated_domains, validated)
-    for note in notes:
-        typer.echo(note)
-    res = assess_envelope(facts, domains)
-    for case in res["cases"]:
-        state = "within" if case["within"] else "outside"
-        typer.echo(
-            f"{case['validated_by']}: {state} (speed up to {case['max_speed_kmh']:.1f} km/h)"
-        )
-        for why in case["reasons"]:
-            typer.echo(f"  - {why}")
-    if not domains:
-        typer.echo(
-            "no validated case: only a line test (clause 10.2) whose results pass validates; "
-            + HOW_TO_VALIDATE
-        )
-    typer.echo(
-        f"{facts['name']}: {'WITHIN' if res['within'] else 'OUTSIDE'} the limits of validation "
-        "(10.3)" + (f" of {', '.join(res['covered_by'])}" if res["covered_by"] else "")
-    )
-    raise typer.Exit(0 if res["within"] else 1)
+    raise typer.Exit(_call(envelope_command, scenario, validated, typer.echo))
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -25,6 +25,7 @@ from typing import Any
 from ocl_sim import __version__
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.assess.validity import (
+    assess_envelope,
     domain_from_facts,
     scenario_facts,
 )
@@ -36,6 +37,7 @@ __all__ = [
     "DEFAULT_CERTIFICATE_DIR",
     "HOW_TO_VALIDATE",
     "SHIPPED_LINE_TESTS",
+    "envelope_command",
     "validated_domains",
 ]
 
@@ -184,3 +186,31 @@ def _run_domain(folder: Path, notes: list[str]) -> dict[str, Any] | None:
         )
         return None
     return domain_from_facts(scenario_facts(sc), name)
+
+
+def envelope_command(scenario: Path, validated: Path | None, echo) -> int:
+    """``ocl envelope``: whether ``scenario`` lies within the limits of validation (10.3).
+
+    Prints the notes on the validated results, one line per validated case (within/outside and
+    why) and the conclusion with ``echo``; returns the exit status, 0 within, 1 outside (also
+    when nothing is validated). Raises :class:`~ocl_sim.errors.OclError` for bad input.
+    """
+    facts = scenario_facts(load_scenario(scenario).scenario)
+    domains, notes = validated_domains(validated)
+    for note in notes:
+        echo(note)
+    res = assess_envelope(facts, domains)
+    for case in res["cases"]:
+        state = "within" if case["within"] else "outside"
+        echo(f"{case['validated_by']}: {state} (speed up to {case['max_speed_kmh']:.1f} km/h)")
+        for why in case["reasons"]:
+            echo(f"  - {why}")
+    if not domains:
+        echo(
+            "no validated case: only a line test (clause 10.2) whose results pass validates; "
+            + HOW_TO_VALIDATE
+        )
+    covered = f" of {', '.join(res['covered_by'])}" if res["covered_by"] else ""
+    within = "WITHIN" if res["within"] else "OUTSIDE"
+    echo(f"{facts['name']}: {within} the limits of validation (10.3){covered}")
+    return 0 if res["within"] else 1
