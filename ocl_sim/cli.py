@@ -187,6 +187,28 @@ def static(
 
 
 @app.command()
+def modes(
+    scenario: Annotated[Path, typer.Argument(help="Scenario file.")],
+    count: Annotated[int, typer.Option("--count", "-n", help="Number of modes (1-500).")] = 20,
+    as_json: Annotated[bool, typer.Option("--json", help="Print JSON instead of a table.")] = False,
+) -> None:
+    """Natural frequencies of the line about its static equilibrium (modal analysis).
+
+    The line the dynamic solver runs on, without pantographs and with every dropper taut; for
+    each mode its frequency, where its kinetic energy is (contact, messenger, stitch wires) and
+    the chainage of its largest contact-wire displacement. Exit status 0, 2 bad input.
+    """
+    from ocl_sim.assess.inputs import load_scenario
+    from ocl_sim.run.modes import modes_json, modes_text, scenario_modes
+
+    if not 1 <= count <= 500:
+        _fail(ScenarioError(f"--count: {count} is out of range, expected 1 to 500"))
+    sc = _call(load_scenario, scenario).scenario
+    found = _call(scenario_modes, sc, count)
+    typer.echo((modes_json if as_json else modes_text)(sc.name, found), nl=False)
+
+
+@app.command()
 def run(
     scenarios: Annotated[list[Path], typer.Argument(help="Scenario files.")],
     output: Annotated[Path, typer.Option("--output", "-o", help="Results folder.")] = Path(
