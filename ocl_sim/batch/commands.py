@@ -27,6 +27,7 @@ from ocl_sim.batch.executors import Outcome, clock, default_jobs
 from ocl_sim.batch.plan import add_problems, load_sweep, plan_sweep
 from ocl_sim.batch.sweep import run_batch, run_sweep
 from ocl_sim.errors import ScenarioError
+from ocl_sim.report.run import limits_text
 from ocl_sim.report.text import number_text
 from ocl_sim.results.atomic import check_output_folder
 from ocl_sim.results.contract import Check, Summary
@@ -40,10 +41,10 @@ Echo = Callable[..., Any]
 
 
 def _failed_lines(checks: list[Check]) -> list[str]:
-    """A ``FAIL`` line for each check that failed."""
+    """A ``FAIL`` line for each check that failed, its limits as the report prints them."""
     return [
-        f"  FAIL {c.quantity} pantograph {c.pantograph}: {number_text(c.value, '.2f')} "
-        f"not in [{number_text(c.lower, 'g')}, {number_text(c.upper, 'g')}] ({c.clause})"
+        f"  FAIL {c.quantity} pantograph {c.pantograph}: {number_text(c.value, '.2f')}, "
+        f"expected {limits_text(c)} ({c.clause})"
         for c in checks
         if not c.passed
     ]

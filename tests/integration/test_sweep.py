@@ -182,7 +182,8 @@ def test_run_a_folder_with_jobs(tmp_path):
             f"operation:\n  speed_kmh: {speed}\n  start_chainage_m: 55\n  train:\n"
             "    - {pantograph: AC, force: {kind: mean, mean_contact_force_N: 143}}\n"
             f"solver: {{include: {comp}/solver/default.yaml, element_length_m: 1.0}}\n"
-            "analysis:\n  section: {kind: middle_spans, n_spans: 1}\n",
+            "analysis:\n  section: {kind: middle_spans, n_spans: 1}\n"
+            "validation: {dynamic: {kind: none}}\n",  # results only: this test is about batches
             encoding="utf-8",
         )
     write_sweep(folder, "    operation.speed_kmh: [250]\n")  # a sweep file is not a scenario
