@@ -12,6 +12,7 @@ import numpy as np
 
 from ocl_sim.report.limits import ForceLimits
 from ocl_sim.report.plots import (
+    axis_marks,
     colour,
     figure_svg,
     finish,
@@ -173,22 +174,18 @@ def contact_point_height_svg(
     for i, tr in enumerate(traces):
         ax.plot(tr["x_m"], tr["height_mm"], color=colour(i), lw=0.8, label=tr["label"])
     xlim_to_data(ax, traces)
-    lo, hi = ax.get_xlim()
-    xs = [float(x) for x in dropper_x_m if lo <= float(x) <= hi]
-    if xs:
-        ax.plot(
-            xs,
-            [0.02] * len(xs),
-            "|",
-            color="#548235",
-            ms=7,
-            mew=1.0,
-            transform=ax.get_xaxis_transform(),
-            label="droppers",
-            gid="droppers",
-            zorder=3,
-        )
-    ax.set_xlim(lo, hi)
+    axis_marks(
+        ax,
+        dropper_x_m,
+        "|",
+        y=0.02,
+        color="#548235",
+        ms=7,
+        mew=1.0,
+        label="droppers",
+        gid="droppers",
+        zorder=3,
+    )
     mark_supports(ax, support_x_m)
     return finish(
         fig,

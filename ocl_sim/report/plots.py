@@ -88,23 +88,26 @@ def shade_section(ax, section_m: tuple[float, float] | None) -> None:
         ax.axvspan(section_m[0], section_m[1], color=_SECTION_COLOUR, zorder=0, lw=0)
 
 
+def axis_marks(ax, x_m, marker: str, *, y: float = 0.0, in_view: bool = True, **style) -> None:
+    """Marks at chainages ``x_m`` along the x axis, ``y`` in axes fraction (▲ supports, | droppers).
+
+    ``in_view``: only those inside the current x range, which is kept; else all, autoscaled.
+    """
+    lo, hi = ax.get_xlim()
+    xs = [float(x) for x in x_m if not in_view or lo <= float(x) <= hi]
+    if xs:
+        ax.plot(xs, [y] * len(xs), marker, transform=ax.get_xaxis_transform(), **style)
+    if in_view:
+        ax.set_xlim(lo, hi)
+
+
 def mark_supports(ax, support_x_m) -> None:
     """Supports inside the current x range: dotted lines and ▲ on the axis (call last)."""
     lo, hi = ax.get_xlim()
     xs = [float(x) for x in support_x_m if lo <= float(x) <= hi]
     for x in xs:
         ax.axvline(x, color="#808080", lw=0.6, ls=":", zorder=1)
-    if xs:
-        ax.plot(
-            xs,
-            [0.0] * len(xs),
-            "^",
-            color="#404040",
-            ms=4,
-            clip_on=False,
-            transform=ax.get_xaxis_transform(),
-            zorder=3,
-        )
+    axis_marks(ax, xs, "^", in_view=False, color="#404040", ms=4, clip_on=False, zorder=3)
     ax.set_xlim(lo, hi)
 
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import matplotlib
 
-from ocl_sim.report.plots import figure_svg
+from ocl_sim.report.plots import axis_marks, figure_svg
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -40,17 +40,16 @@ def rest_height_figure(rest_height: dict, droppers: list[dict], section_m=None):
             label=None if cw in labelled else f"contact wire {cw}",
         )
         labelled.add(cw)
-    if droppers:
-        ax.plot(
-            [d["x_m"] for d in droppers],
-            [0.0] * len(droppers),
-            "|",
-            color="#404040",
-            ms=6,
-            clip_on=False,
-            transform=ax.get_xaxis_transform(),
-            label="droppers",
-        )
+    axis_marks(
+        ax,
+        [d["x_m"] for d in droppers],
+        "|",
+        in_view=False,
+        color="#404040",
+        ms=6,
+        clip_on=False,
+        label="droppers",
+    )
     ax.set_xlabel("chainage [m]")
     ax.set_ylabel("contact-wire height at rest [m]")
     ax.grid(alpha=0.3)
