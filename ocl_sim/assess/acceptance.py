@@ -44,6 +44,8 @@ def support_clearances_mm(scenario: Scenario) -> dict[str, float]:
     Supports without a clearance are not in the mapping.
     """
     cat = scenario.catenary
+    if cat is None:
+        return {}  # a rigid rail has no steady arms whose clearance limits the uplift
     default = cat.steady_arm.uplift_clearance_mm
     out: dict[str, float] = {}
     for tl in cat.tension_lengths or ():
@@ -196,7 +198,12 @@ def acceptance_advisories(scenario: Scenario) -> list[str]:
             f"acceptance: no mean-force limit for {target.system} in our sources "
             "(ocl_sim/standards/en50367.yaml); F_m is not checked"
         )
-    if not support_clearances_mm(scenario):
+    if scenario.catenary is None:
+        out.append(
+            "acceptance: the uplift at the supports of a rigid rail is not checked (the 2x "
+            "uplift rule is about a steady arm's free movement; a rail has none)"
+        )
+    elif not support_clearances_mm(scenario):
         out.append(
             "acceptance: the uplift at the supports is not checked: give "
             "catenary.steady_arm.uplift_clearance_mm (the steady arm's free movement)"

@@ -52,6 +52,8 @@ def speed_advisories(sc: Scenario) -> tuple[str, ...]:
     (``γ = r/α``, ``002_…`` §3.1.4); the TSI recommends at most 0.7 c (``002_…`` §3.1.3). The
     same warning as ``ocl compile`` and the report's model section, now also a run advisory.
     """
+    if sc.catenary is None:
+        return ()  # a rigid rail has no tension, so no wave speed of a string
     w = scenario_wave_characteristics(sc)
     if not w.above_recommended:
         return ()
@@ -109,6 +111,8 @@ def uplift_advisories(sc: Scenario) -> tuple[str, ...]:
     wires, which pass through each other, cannot represent. The shipped cases estimate 5–10 %
     of it.
     """
+    if sc.catenary is None:
+        return ()  # no messenger above a rigid rail to reach
     heights = system_heights_m(sc)
     h = min(heights) if heights else math.inf
     out = []

@@ -95,6 +95,26 @@ class MemoryEstimate:
         )
 
 
+def rail_extent_m(sc: Scenario) -> tuple[float, float]:
+    """First and last chainage of a rigid rail's sections [m]."""
+    secs = sc.rigid_rail.sections
+    return float(secs[0].start_m), float(secs[-1].end_m)
+
+
+def _rail_nodes(sc: Scenario, le: float) -> tuple[float, int]:
+    """Nodes and supports of a rigid rail: each section's length over the element length plus
+    its supports and flanges (keys), the supports from the nominal span where not listed."""
+    rail = sc.rigid_rail
+    nodes, n_sup = 0.0, 0
+    for sec in rail.sections:
+        extent = float(sec.end_m - sec.start_m)
+        span = sec.span_length_m or rail.span_length_m
+        n = len(sec.supports_x_m) if sec.supports_x_m is not None else int(extent / span) + 2
+        nodes += extent / le + _NODES_PER_KEY * 2 * n
+        n_sup += n
+    return nodes, n_sup
+
+
 def _section_end_m(sc: Scenario, lo: float, hi: float) -> float:
     sec = sc.analysis.section
     cat = sc.catenary
@@ -113,6 +133,8 @@ def _section_end_m(sc: Scenario, lo: float, hi: float) -> float:
 
 def _first_span_m(sc: Scenario, lo: float) -> float:
     cat = sc.catenary
+    if cat is None:
+        return max(span_lengths_m(sc), default=0.0)
     if cat.uniform is not None:
         return float(cat.uniform.span_length_m)
     for tl in cat.tension_lengths or []:
@@ -166,14 +188,16 @@ def memory_estimate(sc: Scenario) -> MemoryEstimate:
     """
     cat = sc.catenary
     le = float(sc.solver.element_length_m)
-    n_cw = int(cat.wires.contact.count)
-    lo, hi = line_extent_m(cat)
+    n_cw = int(cat.wires.contact.count) if cat is not None else 1
+    lo, hi = line_extent_m(cat) if cat is not None else rail_extent_m(sc)
     length = max(hi - lo, 0.0)
     # -- DOFs ------------------------------------------------------------------------------
     nodes = 0.0
     n_arms = 0
     stitch_m = 0.0
-    if cat.uniform is not None:
+    if cat is None:
+        nodes, n_arms = _rail_nodes(sc, le)
+    elif cat.uniform is not None:
         u = cat.uniform
         keys = (u.n_spans + 1) + u.n_spans * _droppers_of(u.droppers)
         nodes += (n_cw + 1) * (length / le + _NODES_PER_KEY * keys)
@@ -197,9 +221,16 @@ def memory_estimate(sc: Scenario) -> MemoryEstimate:
     s = sc.solver
     alpha = float(s.hht_alpha) if s.integrator == "hht" else 0.0
     beta = 0.25 * (1.0 - alpha) ** 2
-    c = contact_wave_speed_m_s(sc)
-    window_m = 2.0 * math.log(1.0 / WINDOW_TOLERANCE) * c * float(s.time_step_s)
-    window_m *= math.sqrt(beta * (1.0 + alpha))
+    if cat is not None:
+        c = contact_wave_speed_m_s(sc)
+        window_m = 2.0 * math.log(1.0 / WINDOW_TOLERANCE) * c * float(s.time_step_s)
+        window_m *= math.sqrt(beta * (1.0 + alpha))
+    else:  # a beam without tension: m'/(b dt^2) w = EI w(4) decays over (EI b dt^2/m')^(1/4)
+        p = sc.rigid_rail.profile
+        ei = p.youngs_modulus_kN_mm2 * 1e9 * p.second_moment_of_area_mm4 * 1e-12
+        m = p.cross_section_mm2 * 1e-6 * p.density_kg_m3
+        ell = (ei * beta * float(s.time_step_s) ** 2 / ((1.0 + alpha) * m)) ** 0.25
+        window_m = 2.0 * math.log(1.0 / WINDOW_TOLERANCE) * ell
     dofs_per_m = n_dof / length if length > 0 else 0.0
     slot = _SLOT_BANDWIDTHS * _BANDWIDTH_PER_WIRE * (n_cw + 1)
     full = window_m * dofs_per_m > slot
@@ -288,7 +319,9 @@ def memory_problems(sc: Scenario, available_bytes: int | None = None) -> list[Pr
         return []
     cat = sc.catenary
     layout: Loc = (
-        ("catenary", "uniform", "n_spans")
+        ("rigid_rail", "sections")
+        if cat is None
+        else ("catenary", "uniform", "n_spans")
         if cat.uniform is not None
         else ("catenary", "tension_lengths")
     )

@@ -84,6 +84,8 @@ def speed_problems(sc: Scenario) -> list[Problem]:
     list of (location, message)
         At ``operation.speed_kmh`` where ``v ≥ c``.
     """
+    if sc.catenary is None:
+        return []  # a rigid rail carries no tension: no string wave speed (docs/ocr.md)
     v = speed_m_s(sc)
     c = contact_wave_speed_m_s(sc)
     if v < c:
@@ -205,8 +207,9 @@ def contact_force_problems(sc: Scenario) -> list[Problem]:
     list of (location, message)
         At ``operation.train[i].force`` (its ``mean_contact_force_N`` where given).
     """
-    cw = sc.catenary.wires.contact
-    limit = 2.0 * cw.count * cw.tension_N * MAX_WIRE_SLOPE
+    cw = sc.catenary.wires.contact if sc.catenary is not None else None
+    # a rigid rail carries the force by bending, not by a kink of a tensioned wire
+    limit = math.inf if cw is None else 2.0 * cw.count * cw.tension_N * MAX_WIRE_SLOPE
     out: list[Problem] = []
     for i, (p, f) in enumerate(zip(sc.operation.train, target_mean_forces_N(sc), strict=True)):
         loc: Loc = ("operation", "train", i, "force")

@@ -59,6 +59,16 @@ def target_mean_forces_N(sc: Scenario) -> list[float]:
 def span_lengths_m(sc: Scenario) -> list[float]:
     """Length of every span of the line [m] (one value on a uniform line)."""
     cat = sc.catenary
+    if cat is None:  # a rigid rail: the nominal spans and those of listed supports
+        rail = sc.rigid_rail
+        out = []
+        for sec in rail.sections:
+            x = sec.supports_x_m
+            if x is not None:
+                out += [float(b - a) for a, b in zip(x, x[1:], strict=False)]
+            else:
+                out.append(float(sec.span_length_m or rail.span_length_m))
+        return out
     if cat.uniform is not None:
         return [float(cat.uniform.span_length_m)]
     return [float(s.length_m) for tl in cat.tension_lengths or [] for s in tl.spans]
@@ -72,6 +82,8 @@ def system_heights_m(sc: Scenario) -> list[float]:
     B.8–B.10; at an anchor both wires may end at one point, annexB2).
     """
     cat = sc.catenary
+    if cat is None:
+        return []  # a rigid rail has no system height
     if cat.uniform is not None:
         return [float(cat.uniform.encumbrance_m)]
     return [
@@ -98,6 +110,8 @@ def holding_points_spacing_m(sc: Scenario) -> float:
     Stitch-wire clamps are not counted (they hold the messenger, not the contact wire).
     """
     cat = sc.catenary
+    if cat is None:  # a rigid rail is held at its supports only
+        return min(span_lengths_m(sc))
     if cat.uniform is not None:
         spans = [(float(cat.uniform.span_length_m), cat.uniform.droppers)]
     else:

@@ -22,6 +22,8 @@ CONTACT_LOSS_BOUND_PCT = 100.0 * 0.5 * math.erfc(1.0 / math.sqrt(2.0))
 def _support_heights_m(model) -> dict[str, float]:
     sup = model.supports
     names = [tl.name for tl in model.tension_lengths]
+    if model.form_finding == "elastic_supports":
+        return {}  # a rigid rail: no messenger above it, no system height to exceed
     return {
         f"{names[int(sup.tension_length[s])]}/{int(sup.index[s]) + 1}": float(
             sup.mw_height_m[s] - sup.cw_height_m[s]

@@ -15,6 +15,7 @@ import numpy as np
 
 from ocl_sim.errors import ModelError
 from ocl_sim.model.assemble import build_model
+from ocl_sim.model.compile_rail import compile_rail
 from ocl_sim.model.components import (
     CatenaryProperties,
     DropperProperties,
@@ -343,6 +344,8 @@ def compile_model(
     """
     h = scenario.solver.element_length_m if max_element_length_m is None else max_element_length_m
     s = scenario.solver
+    if scenario.rigid_rail is not None:
+        return compile_rail(scenario.rigid_rail, max_element_length_m=h, mass_lumping=mass_lumping)
     return compile_catenary(
         scenario.catenary,
         max_element_length_m=h,

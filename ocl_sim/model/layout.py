@@ -114,6 +114,8 @@ def expand_layouts(scenario: Scenario) -> Scenario:
     Scenario
         The same object when no tension length has a ``layout``.
     """
+    if scenario.catenary is None:
+        return scenario  # a rigid rail: its supports are generated when it is compiled
     cat = expand_catenary(scenario.catenary)
     if cat is scenario.catenary:
         return scenario

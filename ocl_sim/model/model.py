@@ -42,7 +42,7 @@ GRAVITY_M_S2: float = constants.g
 IntArray = NDArray[np.intp]
 FloatArray = NDArray[np.float64]
 
-FORM_FINDING_MODES = ("design_heights", "dropper_lengths")
+FORM_FINDING_MODES = ("design_heights", "dropper_lengths", "elastic_supports")
 
 
 def dropper_matrix(n_dof: int, droppers: Droppers) -> sp.csc_matrix:
@@ -117,6 +117,10 @@ class Model:
         Mesh setting used [m].
     mass_lumping
         ``"consistent"`` or ``"lumped"``.
+    stress_free_w_m
+        Stress-free shape of the wires (heights on ``w``, slopes on ``θ`` DOFs) for form
+        finding ``"elastic_supports"`` (a rigid rail, :mod:`ocl_sim.model.rail`: the heights
+        follow from the weights on the support springs); ``None`` otherwise.
     """
 
     wires: tuple[Wire, ...]
@@ -138,6 +142,7 @@ class Model:
     form_finding: str
     max_element_length_m: float
     mass_lumping: str = "consistent"
+    stress_free_w_m: FloatArray | None = None
 
     def __post_init__(self) -> None:
         if self.form_finding not in FORM_FINDING_MODES:
@@ -269,3 +274,23 @@ class Model:
             if t.name == name:
                 return i
         raise KeyError(name)
+
+
+def contact_overlaps_m(model: Model) -> list[tuple[float, float]]:
+    """Stretches where contact wires of two tension lengths (or two rails) run side by side:
+    the overlaps of a wire line, the expansion joints of a rigid rail ``(start_m, end_m)``.
+
+    Consecutive tension lengths by their contact wires' first chainage; an overlap is the
+    intersection of their contact wires' extents where it is not empty.
+    """
+    extents = []
+    for tl in model.tension_lengths:
+        xs = [model.wires[i].x_m for i in tl.contact_wires]
+        extents.append((min(float(x[0]) for x in xs), max(float(x[-1]) for x in xs)))
+    extents.sort()
+    out = []
+    for (_, a1), (b0, b1) in zip(extents, extents[1:], strict=False):
+        lo, hi = b0, min(a1, b1)
+        if hi > lo:
+            out.append((lo, hi))
+    return out

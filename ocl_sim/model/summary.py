@@ -23,16 +23,25 @@ class ModelSummary:
     tension_lengths: int
     wires: dict[str, int]
     """Number of wires per role."""
-    waves: WaveCharacteristics
+    waves: WaveCharacteristics | None
+    """None for a rigid rail (no tension, no string wave speed)."""
 
     def lines(self) -> list[str]:
         """Human-readable lines for the terminal."""
         w = self.waves
         roles = ", ".join(f"{n} {role}" for role, n in self.wires.items())
-        out = [
+        first = (
             f"nodes {self.nodes}, DOFs {self.dofs}, elements {self.elements}, "
             f"droppers {self.droppers}, supports {self.supports}, "
-            f"tension lengths {self.tension_lengths} ({roles} wires)",
+            f"tension lengths {self.tension_lengths} ({roles} wires)"
+        )
+        if w is None:
+            return [
+                f"nodes {self.nodes}, DOFs {self.dofs}, elements {self.elements}, "
+                f"supports {self.supports}, rigid-rail sections {self.tension_lengths}"
+            ]
+        out = [
+            first,
             f"wave speed: contact wire {w.contact_wave_speed_m_s:.1f} m/s, messenger wire "
             f"{w.messenger_wave_speed_m_s:.1f} m/s"
             + (
@@ -65,5 +74,5 @@ def model_summary(model: Model, scenario: Scenario) -> ModelSummary:
         supports=int(model.supports.x_m.size),
         tension_lengths=len(model.tension_lengths),
         wires=roles,
-        waves=scenario_wave_characteristics(scenario),
+        waves=scenario_wave_characteristics(scenario) if scenario.catenary is not None else None,
     )

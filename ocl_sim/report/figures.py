@@ -12,6 +12,7 @@ from typing import Any
 
 import numpy as np
 
+from ocl_sim.model.model import contact_overlaps_m
 from ocl_sim.post.bands import amplitude_spectrum
 from ocl_sim.post.filters import butterworth_lowpass
 from ocl_sim.report import line_plots, plots
@@ -172,7 +173,11 @@ def report_figures(
         rest_mm = (xr, hr)
     out: dict[str, Any] = {
         "contact_force": line_plots.contact_force_svg(
-            force_traces, supports_x, section, float(flt.cutoff_Hz)
+            force_traces,
+            supports_x,
+            section,
+            float(flt.cutoff_Hz),
+            contact_overlaps_m(model) if model is not None else [],
         ),
         "histogram": plots.force_histogram_svg(histograms),
         "spectrum": plots.force_spectrum_svg(spectra, passing=passing),

@@ -84,6 +84,7 @@ def contact_force_svg(
     support_x_m,
     section_m: tuple[float, float],
     cutoff_Hz: float,
+    overlaps_m: list[tuple[float, float]] = (),
 ) -> str:
     """Contact force against chainage, one panel per pantograph, with its limits.
 
@@ -100,11 +101,25 @@ def contact_force_svg(
         The analysis section (shaded).
     cutoff_Hz
         Cut-off of the low-pass filter (legend).
+    overlaps_m
+        Overlaps of tension lengths, expansion joints of a rigid rail (hatched;
+        :func:`~ocl_sim.model.model.contact_overlaps_m`).
     """
     n = max(len(traces), 1)
     fig, axes = plt.subplots(n, 1, figsize=(7.2, 2.6 * n + 0.6), squeeze=False, sharex=True)
     for i, (ax, tr) in enumerate(zip(axes[:, 0], traces, strict=False)):
         shade_section(ax, section_m)
+        for k, (a, b) in enumerate(overlaps_m):
+            ax.axvspan(
+                a,
+                b,
+                facecolor="none",
+                edgecolor="#c07000",
+                hatch="////",
+                lw=0,
+                zorder=0,
+                label="overlap / joint" if k == 0 else None,
+            )
         ax.plot(tr["x_m"], tr["raw_N"], color="#b0b0b0", lw=0.4, label="unfiltered")
         ax.plot(
             tr.get("filtered_x_m", tr["x_m"]),
@@ -130,7 +145,9 @@ def contact_force_svg(
         ax.set_ylim(lo, hi + 0.45 * (hi - lo))
         ax.legend(fontsize=6.5, loc="upper right", ncol=3)
     axes[-1, 0].set_xlabel(
-        "chainage of the contact point [m] (shaded: analysis section, ▲ and dotted: supports)"
+        "chainage of the contact point [m] (shaded: analysis section, "
+        + ("hatched: overlaps and joints, " if overlaps_m else "")
+        + "▲ and dotted: supports)"
     )
     fig.tight_layout()
     return figure_svg(fig)

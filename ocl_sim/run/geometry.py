@@ -85,6 +85,8 @@ def support_labels(scenario: Scenario) -> dict[str, str]:
     Names as :func:`support_points` (``"<tension length>/<support number>"``, without the
     ``"/cw2"`` suffix); supports without a label are not in the mapping.
     """
+    if scenario.catenary is None:
+        return {}  # a rigid rail's supports are numbered, not named
     return {
         f"{tl.name}/{i + 1}": s.label
         for tl in catenary_layouts(scenario.catenary)

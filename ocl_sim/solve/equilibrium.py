@@ -244,7 +244,36 @@ def _at_rest_inclination(eq: Equilibrium) -> Equilibrium:
     return replace(eq, model=eq.model.with_steady_arm_inclination(alpha))
 
 
-_SOLVERS = {"design_heights": _solve_design_heights, "dropper_lengths": _solve_dropper_lengths}
+def _solve_elastic_supports(model: Model) -> Equilibrium:
+    """A rigid rail: ``(K_w + K_s) w = f_g + K_w w₀ + K_s h`` — the beam of stress-free shape
+    ``w₀`` under its weight on support springs whose fixing points are at the supports' heights
+    ``h`` (source 004 section 4: "gravity … to reproduce the presag"). The supports' forces
+    ``k (h − w)`` are returned as the steady-arm forces (:mod:`ocl_sim.model.rail`)."""
+    if model.stress_free_w_m is None:
+        raise ValueError("form finding elastic_supports needs the model's stress-free shape")
+    sa = model.steady_arms
+    h = np.zeros(model.n_dof)
+    np.add.at(h, sa.dof, sa.stiffness_N_m * model.supports.cw_height_m[sa.support])
+    K = (model.K_wires + model.K_supports).tocsc()
+    rhs = model.f_gravity_N + model.K_wires @ model.stress_free_w_m + h
+    w = spla.spsolve(K, rhs)
+    force = sa.stiffness_N_m * (model.supports.cw_height_m[sa.support] - w[sa.dof])
+    empty = np.empty(0)
+    return Equilibrium(
+        w_m=w,
+        dropper_tension_N=empty,
+        dropper_length_m=empty.copy(),
+        steady_arm_force_N=force,
+        messenger_support_force_N=empty.copy(),
+        model=model,
+    )
+
+
+_SOLVERS = {
+    "design_heights": _solve_design_heights,
+    "dropper_lengths": _solve_dropper_lengths,
+    "elastic_supports": _solve_elastic_supports,
+}
 
 
 def solve_equilibrium(model: Model) -> Equilibrium:
@@ -269,6 +298,8 @@ def solve_equilibrium(model: Model) -> Equilibrium:
         If, with ``design_heights``, a dropper ends up in compression (the design geometry
         cannot hang from its droppers).
     """
+    if model.form_finding == "elastic_supports":
+        return _solve_elastic_supports(model)
     eq = _at_rest_inclination(_SOLVERS[model.form_finding](model))
     if eq.dropper_gap_m is not None:
         return eq

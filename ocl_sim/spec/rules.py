@@ -213,11 +213,16 @@ def scenario_problems(sc: Scenario) -> list[Problem]:
     computed quantities and is judged one stage later, by
     :func:`ocl_sim.assess.inputs.validate_document`.
     """
-    problems = list(catenary_problems(sc.catenary))
     cat = sc.catenary
-    if cat.uniform is None and not cat.tension_lengths:
-        return problems  # no line: nothing below can be checked
-    lo, hi = line_extent_m(cat)
+    if cat is None:
+        problems: list[Problem] = []
+        lo = sc.rigid_rail.sections[0].start_m
+        hi = sc.rigid_rail.sections[-1].end_m
+    else:
+        problems = list(catenary_problems(cat))
+        if cat.uniform is None and not cat.tension_lengths:
+            return problems  # no line: nothing below can be checked
+        lo, hi = line_extent_m(cat)
     for i, p in enumerate(sc.operation.train):
         if p.pantograph not in sc.pantographs:
             known = ", ".join(sorted(sc.pantographs))
@@ -256,6 +261,13 @@ def scenario_problems(sc: Scenario) -> list[Problem]:
                     f"inside the line, expected within {lo:g}–{hi:g} m",
                 )
             )
+    elif cat is None:
+        problems.append(
+            (
+                (*sloc, "kind"),
+                "a rigid rail's analysis section is given by chainage, expected kind: chainage",
+            )
+        )
     elif section.kind == "middle_spans":
         if cat.uniform is None:
             problems.append(
@@ -300,7 +312,15 @@ def scenario_problems(sc: Scenario) -> list[Problem]:
         if len(xs) == 2 and xs[1] <= xs[0]:
             problems.append((sloc, "the section's end support must lie after its start support"))
     static = sc.validation.static
-    if static is not None:
+    if static is not None and cat is None:
+        problems.append(
+            (
+                ("validation", "static"),
+                "the static validation of 7.3 does not apply to a rigid rail (IEC 63453 7.1: "
+                "only the contact force is validated), expected no validation.static",
+            )
+        )
+    elif static is not None:
         if static.table.startswith("A.") and cat.uniform is None:
             problems.append(
                 (
