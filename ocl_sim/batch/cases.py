@@ -16,14 +16,16 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
+from pydantic import TypeAdapter, ValidationError
+
 from ocl_sim import __version__
 from ocl_sim.errors import ScenarioError
 from ocl_sim.spec.files import LoadedScenario, resolved_yaml
 from ocl_sim.spec.kinds import kind_of_file
 from ocl_sim.spec.loader import load_document
 from ocl_sim.spec.locations import display_path
-from ocl_sim.spec.scenario import Scenario
-from ocl_sim.spec.sweep import parse_field_path
+from ocl_sim.spec.scenario import Scenario, ScenarioName
+from ocl_sim.spec.sweep import parse_field_path, template_fields
 
 __all__ = [
     "Case",
@@ -31,6 +33,8 @@ __all__ = [
     "cache_key",
     "case_ids",
     "check_distinct_names",
+    "id_problem",
+    "template_ids",
     "describe_case",
     "yaml_files",
 ]
@@ -123,6 +127,90 @@ def case_ids(
             current[text] -= 1
             current[ids[n]] += 1
     return ids
+
+
+# -- case ids from a template (``sweep.case_id``) ---------------------------------------------
+#: A case id is a scenario name and a folder name: the rule of ``Scenario.name``.
+_NAME = TypeAdapter(ScenarioName)
+
+
+def _template_value(path: str, value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        text = format(value, "g")  # 90.0 -> 90, 0.0005 -> 0.0005, 1e+06 -> 1e06 below
+        return (text if float(text) == value else repr(value)).replace("+", "")
+    if isinstance(value, str):
+        return value
+    raise ValueError(
+        f"{{{path}}} takes the value {json.dumps(value)}, expected numbers, names or booleans "
+        "in a case id"
+    )
+
+
+def template_ids(
+    template: str,
+    combos: Sequence[Sequence[tuple[str, Any, int]]],
+    slot_of: dict[str, str],
+) -> list[str]:
+    """The case ids of a ``sweep.case_id`` template: each braced field replaced by the case's
+    value (an int as written, a float as ``format(v, 'g')`` where that is the value, else in
+    full; an exponent without ``+``; a string as it is; ``true``/``false``).
+
+    Parameters
+    ----------
+    template
+        The template (:func:`ocl_sim.spec.sweep.template_fields` accepts it).
+    combos
+        Per case: (field path, value, index in its list) of every grid and zip field.
+    slot_of
+        Braced text → the grid or zip path it names (every braced text of the template).
+
+    Raises
+    ------
+    ValueError
+        If a braced field takes a list, a mapping or null.
+    """
+    pieces = re.split(r"\{([^{}]*)\}", template)  # text, field, text, field, …, text
+    fields = template_fields(template)
+    ids = []
+    for combo in combos:
+        values = {p: v for p, v, _ in combo}
+        out = []
+        for n, piece in enumerate(pieces):
+            if n % 2 == 0:
+                out.append(piece)
+            else:
+                path = slot_of[fields[n // 2]]
+                out.append(_template_value(path, values[path]))
+        ids.append("".join(out))
+    return ids
+
+
+def id_problem(ids: Sequence[str], combos: Sequence[Sequence[tuple[str, Any, int]]]) -> str | None:
+    """Why ``ids`` cannot name the cases (None when they can): an id that is no valid folder
+    and scenario name (``Scenario.name``'s rule), or one id of two cases."""
+    first: dict[str, int] = {}
+    for n, text in enumerate(ids):
+        try:
+            _NAME.validate_python(text)
+        except ValidationError:
+            return (
+                f"case {n + 1} gets the id {text!r}, expected a folder name: letters, digits, "
+                "_, - and ., a letter or digit first, at most 100 characters"
+            )
+        m = first.setdefault(text, n)
+        if m != n:
+            differ = [
+                p for (p, a, _), (_, b, _) in zip(combos[m], combos[n], strict=True) if a != b
+            ]
+            return (
+                f"cases {m + 1} and {n + 1} both get the id {text!r}, expected one id per case "
+                f"(add {' or '.join('{' + p + '}' for p in differ)} to the template)"
+            )
+    return None
 
 
 # -- the cases of a batch ---------------------------------------------------------------------

@@ -22,14 +22,14 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 
 from ocl_sim.assess.inputs import validate_document
-from ocl_sim.batch.cases import Case, case_ids
+from ocl_sim.batch.cases import Case, case_ids, id_problem, template_ids
 from ocl_sim.errors import ScenarioError
 from ocl_sim.spec.files import LoadedScenario, resolved_dict
 from ocl_sim.spec.loader import load_document
 from ocl_sim.spec.locations import LoadedDocument, Loc, display_path, format_loc
 from ocl_sim.spec.messages import validation_messages
 from ocl_sim.spec.scenario import Scenario
-from ocl_sim.spec.sweep import SweepFile, SweepSpec, parse_field_path
+from ocl_sim.spec.sweep import SweepFile, SweepSpec, parse_field_path, template_fields
 
 __all__ = ["MAX_CASE_ERRORS", "Sweep", "SweepPlan", "add_problems", "load_sweep", "plan_sweep"]
 
@@ -213,6 +213,59 @@ class SweepPlan:
         return out
 
 
+def _named_field(text: str, locs: dict[str, Loc]) -> str | None:
+    """The grid or zip path that ``text`` names (another spelling of one path counts)."""
+    loc = parse_field_path(text)
+    return next((p for p, q in locs.items() if q == loc), None)
+
+
+def _template_ids(doc: LoadedDocument, spec: SweepSpec, combos: list, locs: dict) -> list[str]:
+    """The case ids of ``sweep.case_id``; a located error where they cannot name the cases."""
+    mark = f"{doc.mark(('sweep', 'case_id'))}: sweep.case_id"
+    slot_of, problems = {}, []
+    for text in template_fields(spec.case_id or ""):
+        slot_of[text] = _named_field(text, locs)
+        if slot_of[text] is None:
+            problems.append(
+                f"{mark}: {{{text}}} is not a grid or zip field of this sweep, expected one of "
+                + (", ".join(locs) or "none (the sweep has no grid or zip)")
+            )
+    if problems:
+        raise ScenarioError(problems)
+    try:
+        ids = template_ids(spec.case_id or "", combos, slot_of)
+    except ValueError as exc:
+        raise ScenarioError(f"{mark}: {exc}") from None
+    why = id_problem(ids, combos)
+    if why:
+        raise ScenarioError(f"{mark}: {why}")
+    return ids
+
+
+def _check_plot_fields(doc: LoadedDocument, spec: SweepSpec, varied: tuple[str, ...]) -> None:
+    """``sweep.plot_x``: a varied field of numbers; ``sweep.plot_panels``: other varied fields
+    (each spelt as in the grid or zip)."""
+    values = spec.grid | spec.zip_
+    expected = f"expected one of {', '.join(varied) or 'none (nothing varies)'}"
+    problems = []
+    if spec.plot_x is not None:
+        mark = f"{doc.mark(('sweep', 'plot_x'))}: sweep.plot_x"
+        if spec.plot_x not in varied:
+            problems.append(f"{mark}: {spec.plot_x} is not a varied field, {expected}")
+        elif not all(
+            isinstance(v, int | float) and not isinstance(v, bool) for v in values[spec.plot_x]
+        ):
+            problems.append(f"{mark}: {spec.plot_x} takes values that are not numbers")
+    for i, text in enumerate(spec.plot_panels):
+        mark = f"{doc.mark(('sweep', 'plot_panels', i))}: sweep.plot_panels"
+        if text not in varied:
+            problems.append(f"{mark}: {text} is not a varied field, {expected}")
+        elif text == spec.plot_x:
+            problems.append(f"{mark}: {text} is plot_x, expected another varied field")
+    if problems:
+        raise ScenarioError(problems)
+
+
 def plan_sweep(path: str | Path) -> SweepPlan:
     """Load a sweep file and check everything but the cases themselves (see :func:`load_sweep`).
 
@@ -277,7 +330,11 @@ def plan_sweep(path: str | Path) -> SweepPlan:
         axes.append([[(p, vs[i], i) for p, vs in spec.zip_.items()] for i in range(n)])
     combos = [tuple(itertools.chain.from_iterable(c)) for c in itertools.product(*axes)]
     varied = tuple(p for p in paths if len((spec.grid | spec.zip_)[p]) > 1)
-    ids = case_ids(combos, varied)
+    _check_plot_fields(doc, spec, varied)
+    if spec.case_id is None:
+        ids = case_ids(combos, varied)
+    else:
+        ids = _template_ids(doc, spec, combos, locs)
     inputs = {display_path(path): hashlib.sha256(path.read_bytes()).hexdigest()}
     inputs.update(base.input_hashes())
     return SweepPlan(

@@ -155,7 +155,16 @@ def run_sweep(
     summaries = {o.id: o.summary for o in ordered if o.summary is not None}
     _print_advisories(summaries, stream)
     index = render_index(
-        spec.name, spec.description, base, rows, columns, sweep.varied, spec.plots, summaries
+        spec.name,
+        spec.description,
+        base,
+        rows,
+        columns,
+        sweep.varied,
+        spec.plots,
+        summaries,
+        x_field=spec.plot_x,
+        panels=spec.plot_panels,
     )
     write_text_atomic(root / "index.html", index)
     result = SweepResult(root, ordered, time.perf_counter() - t0)

@@ -8,6 +8,9 @@ Definitions (EN 50318:2018 clause 3; the statistical extremes from the draft prE
 - skewness ``sk = (Σ(F − F_m)³/n) / (Σ(F − F_m)²/n)^{3/2}`` (3.7, eq. 1);
 - excess of kurtosis ``ek = (Σ(F − F_m)⁴/n) / (Σ(F − F_m)²/n)² − 3`` (3.8, eq. 2) — note that
   eqs. 1 and 2 use the biased moments (divisor ``n``) while σ of 3.6 uses ``n − 1``;
+- median: the middle sample in value (the mean of the two middle ones for an even count) — not a
+  quantity of EN 50318; the box plots of the rigid-rail study of seed 004 (Figure 8) draw it
+  beside the mean;
 - actual minimum and maximum: the extreme samples (3.9, 3.10);
 - statistical minimum and maximum ``F_m ∓ 3σ`` (draft 3.9, 3.10);
 - contact loss: contact force zero (3.11). The percentage of contact loss is the percentage of
@@ -39,6 +42,7 @@ __all__ = [
     "contact_loss_percent",
     "excess_kurtosis",
     "histogram_edges",
+    "median_force_N",
     "skewness",
 ]
 
@@ -92,6 +96,22 @@ def excess_kurtosis(force_N: ArrayLike) -> float:
         ``(Σ(F − F_m)⁴/n) / (Σ(F − F_m)²/n)² − 3`` (0 for a Gaussian); NaN for a constant signal.
     """
     return _central_moment_ratio(_samples(force_N), 4) - 3.0
+
+
+def median_force_N(force_N: ArrayLike) -> float:
+    """Median of the contact force [N]: the middle sample in value, the mean of the two middle
+    samples for an even count (``numpy.median``; seed 004, Figure 8, draws it in its box plots).
+
+    Parameters
+    ----------
+    force_N
+        Contact force samples [N].
+
+    Returns
+    -------
+    float
+    """
+    return float(np.median(_samples(force_N)))
 
 
 def contact_loss_percent(force_N: ArrayLike, *, threshold_N: float = 0.0) -> float:
@@ -161,6 +181,8 @@ class ContactForceStatistics:
     """``n · Δt`` [s]."""
     mean_N: float
     """Mean contact force ``F_m`` [N] (3.5)."""
+    median_N: float
+    """Median of the samples [N] (:func:`median_force_N`)."""
     std_N: float
     """Standard deviation ``σ`` with divisor ``n − 1`` [N] (3.6)."""
     max_N: float
@@ -244,6 +266,7 @@ def contact_force_statistics(
         n_samples=int(data.size),
         duration_s=float(data.size * dt_s),
         mean_N=mean_N,
+        median_N=median_force_N(data),
         std_N=std_N,
         max_N=float(data.max()),
         min_N=float(data.min()),

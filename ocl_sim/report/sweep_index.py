@@ -16,8 +16,8 @@ from collections.abc import Sequence
 from typing import Any
 
 from ocl_sim import __version__
-from ocl_sim.report.plots import figure_svg, plt
-from ocl_sim.report.sweep_plots import axis_label, combined_plots
+from ocl_sim.report.plots import figure_svg
+from ocl_sim.report.sweep_plots import axis_label, combined_plots, metric_figure
 from ocl_sim.report.templating import environment
 from ocl_sim.results.contract import Summary
 
@@ -74,53 +74,68 @@ def case_advisories(summaries: dict[str, Summary]) -> list[dict[str, Any]]:
     return [{"text": t, "cases": cases} for t, cases in out.items()]
 
 
+def _short(path: str) -> str:
+    return path.split(".")[-1]
+
+
 def metric_plots(
     rows: list[dict[str, Any]],
     columns: Sequence[str],
     varied: Sequence[str],
     metrics: Sequence[str],
+    x_field: str | None = None,
+    panels: Sequence[str] = (),
 ) -> list[dict]:
-    """SVG plots of each metric in ``metrics`` against the first numeric varied field.
+    """SVG plots of each metric in ``metrics`` against ``x_field``
+    (:func:`~ocl_sim.report.sweep_plots.metric_figure`).
 
-    One line per pantograph and combination of the other varied fields; without a numeric
-    varied field, against the case number.
+    Parameters
+    ----------
+    rows, columns, varied, metrics
+        As for :func:`render_index`.
+    x_field
+        The field on the horizontal axis (``sweep.plot_x``); default the first numeric varied
+        field not in ``panels``; without one, the case number.
+    panels
+        Varied fields (``sweep.plot_panels``): one panel per combination of their values.
+
+    The lines of a panel: one per pantograph (where the cases have several) and combination of
+    the other varied fields (:func:`grouping_fields`).
     """
     ok = [r for r in rows if r["status"] == "ok" and r["verdict"] != ""]
     if not ok:
         return []
-    x_field = x_field_of(rows, varied)
-    others = grouping_fields(rows, x_field, varied)
+    free = [f for f in varied if f not in panels]
+    x_field = x_field or x_field_of(rows, free)
+    line_fields = grouping_fields(rows, x_field, free)
     pants = sorted({int(c.split(".")[0][1:]) for c in columns if re.match(r"p\d+\.", c)})
+    several = len(pants) > 1
+    dims = ["pantograph"] * several + [_short(f) for f in line_fields]
+    in_panel: dict[tuple, list[dict]] = {}
+    for r in ok:
+        in_panel.setdefault(tuple(_shown(r[p]) for p in panels), []).append(r)
     plots = []
     for metric in metrics:
-        fig, ax = plt.subplots(figsize=(7.0, 3.4))
-        groups: dict[tuple, list[dict]] = {}
-        for r in ok:
-            groups.setdefault(tuple(json.dumps(r[p]) for p in others), []).append(r)
-        for g, members in groups.items():
-            for i in pants:
-                pts = [
-                    (r[x_field] if x_field else rows.index(r) + 1, r.get(f"p{i}.{metric}"))
-                    for r in members
-                ]
-                pts = sorted((x, y) for x, y in pts if _number(y) and math.isfinite(y))
-                if not pts:
-                    continue
-                label = f"pantograph {i}" + "".join(
-                    f", {p.split('.')[-1]}={v}" for p, v in zip(others, g, strict=True)
-                )
-                xs, ys = zip(*pts, strict=True)
-                ax.plot(xs, ys, "o-", ms=4, lw=1.3, label=label)
-        ax.ticklabel_format(axis="y", useOffset=False)
-        ax.set_xlabel(axis_label(x_field or "case"))
-        ax.set_ylabel(axis_label(metric))
-        ax.grid(alpha=0.3)
-        if ax.lines:
-            ax.legend(fontsize=7)
+        data = []
+        for pk, members in in_panel.items():
+            lines: dict[tuple, list[tuple]] = {}
+            for r in members:
+                x = r[x_field] if x_field else rows.index(r) + 1
+                for i in pants:
+                    y = r.get(f"p{i}.{metric}")
+                    if not (_number(y) and math.isfinite(y)):
+                        continue
+                    key = (str(i),) * several + tuple(_shown(r[f]) for f in line_fields)
+                    lines.setdefault(key, []).append((x, y))
+            title = ", ".join(f"{_short(p)}={v}" for p, v in zip(panels, pk, strict=True))
+            data.append((title, [(k, *zip(*sorted(pts), strict=True)) for k, pts in lines.items()]))
+        x_label = axis_label(x_field or "case")
+        fig = metric_figure(data, dims, x_label, axis_label(metric))
         plots.append(
             {
                 "metric": axis_label(metric),
-                "x": axis_label(x_field or "case"),
+                "x": x_label,
+                "panels": [t for t, _ in data],
                 "svg": figure_svg(fig),
             }
         )
@@ -136,6 +151,8 @@ def render_index(
     varied: Sequence[str],
     metrics: Sequence[str],
     summaries: dict[str, Summary] | None = None,
+    x_field: str | None = None,
+    panels: Sequence[str] = (),
 ) -> str:
     """``index.html``: the summary table (every column but ``error``; a row's ``_report`` links
     its case), the combined plot (:func:`ocl_sim.report.sweep_plots.combined_plots`),
@@ -153,10 +170,13 @@ def render_index(
         The fields that take more than one value, the metrics to plot (``sweep.plots``).
     summaries
         The summary of each case that has one, by case id (limits and advisories).
+    x_field, panels
+        ``sweep.plot_x`` and ``sweep.plot_panels`` (:func:`metric_plots`); the combined plot
+        is drawn against the same field.
     """
     shown = [c for c in columns if c != "error"]
     summaries = summaries or {}
-    x_field = x_field_of(rows, varied)
+    x_field = x_field or x_field_of(rows, [f for f in varied if f not in panels])
     others = grouping_fields(rows, x_field, varied)
     return (
         environment()
@@ -178,7 +198,7 @@ def render_index(
                 }
                 for r in rows
             ],
-            plots=metric_plots(rows, columns, varied, metrics),
+            plots=metric_plots(rows, columns, varied, metrics, x_field, panels),
             combined=combined_plots(rows, x_field, summaries, others),
             advisories=case_advisories(summaries),
             tool=f"ocl-sim {__version__}",

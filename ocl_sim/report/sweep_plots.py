@@ -13,15 +13,25 @@ import re
 from collections.abc import Sequence
 from typing import Any
 
+from matplotlib.lines import Line2D
+
 from ocl_sim.report.limits import ForceLimits, force_limits
 from ocl_sim.report.plots import colour, figure_svg, plt
 from ocl_sim.results.contract import Summary
 
-__all__ = ["AXIS_LABELS", "UNIT_SUFFIXES", "axis_label", "combined_figure", "combined_plots"]
+__all__ = [
+    "AXIS_LABELS",
+    "UNIT_SUFFIXES",
+    "axis_label",
+    "combined_figure",
+    "combined_plots",
+    "metric_figure",
+]
 
 #: Labels of the summary's metrics and the common sweep fields (name and unit).
 AXIS_LABELS = {
     "mean_N": "Mean contact force F_m [N]",
+    "median_N": "Median contact force [N]",
     "std_N": "Standard deviation σ [N]",
     "std_0_5_N": "Standard deviation σ, 0–5 Hz [N]",
     "std_5_20_N": "Standard deviation σ, 5–20 Hz [N]",
@@ -40,6 +50,8 @@ AXIS_LABELS = {
     "max_contact_point_upward_x_m": "Chainage of the maximum upward movement [m]",
     "operation.speed_kmh": "Speed [km/h]",
     "operation.start_chainage_m": "Start chainage [m]",
+    "span_length_m": "Span length [m]",
+    "static_force_N": "Static force (preload) [N]",
     "solver.time_step_s": "Time step [s]",
     "solver.element_length_m": "Element length [m]",
     "case": "Case",
@@ -206,3 +218,91 @@ def combined_plots(
             }
         )
     return out
+
+
+#: Markers and line styles of the lines of a metric plot after the first line field (colours).
+_MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
+_STYLES = ("-", "--", "-.", ":")
+
+#: A line of a metric plot: its values of the line fields, x and y.
+Line = tuple[tuple[str, ...], Sequence[float], Sequence[float]]
+
+
+def _marker(j: int, n: int) -> dict[str, str]:
+    """Marker and line style of the ``j``-th of ``n`` combinations of the later line fields
+    (solid lines where there is one)."""
+    ls = _STYLES[j % len(_STYLES)] if n > 1 else "-"
+    return {"marker": _MARKERS[j % len(_MARKERS)], "ls": ls}
+
+
+def _line_label(dims: Sequence[str], key: Sequence[str]) -> str:
+    return ", ".join(f"{d}={v}" for d, v in zip(dims, key, strict=True))
+
+
+def metric_figure(
+    panels: Sequence[tuple[str, Sequence[Line]]], dims: Sequence[str], x_label: str, y_label: str
+):
+    """The figure of one metric of a sweep: one panel per entry of ``panels`` (up to three in a
+    row, a common y axis), one line per combination of the line fields (open; the tests read it).
+
+    The first line field's value sets a line's colour, the values of the others its marker and
+    line style; the legend below the panels names each colour and each marker once
+    (``static_force_N=90``, ``span_length_m=10``) instead of every line: twelve lines of four
+    forces and three spans take seven entries.
+
+    Parameters
+    ----------
+    panels
+        ``(title, lines)`` per panel; a line is ``(values of the line fields, xs, ys)``.
+    dims
+        Short names of the line fields, in the order of a line's values.
+    x_label, y_label
+        Axis labels.
+    """
+    n = max(len(panels), 1)
+    ncols = min(n, 3)
+    nrows = -(-n // ncols)
+    size = (7.0, 3.4) if n == 1 else (3.6 * ncols, 2.7 * nrows)
+    fig, axes = plt.subplots(nrows, ncols, figsize=size, sharey=True, squeeze=False)
+    keys = list(dict.fromkeys(k for _, lines in panels for k, _, _ in lines))
+    firsts = list(dict.fromkeys(k[:1] for k in keys))
+    rests = list(dict.fromkeys(k[1:] for k in keys))
+
+    def style(key: tuple[str, ...]) -> dict[str, Any]:
+        return {"color": colour(firsts.index(key[:1])), **_marker(rests.index(key[1:]), len(rests))}
+
+    flat = list(axes.flat)
+    for i, (ax, (title, lines)) in enumerate(zip(flat, panels, strict=False)):
+        for key, xs, ys in lines:
+            ax.plot(xs, ys, ms=4, lw=1.3, label=_line_label(dims, key), **style(key))
+        if title:
+            ax.set_title(title, fontsize=8, loc="left")
+        ax.ticklabel_format(axis="y", useOffset=False)
+        ax.grid(alpha=0.3)
+        if i + ncols >= len(panels):  # the lowest panel of its column
+            ax.set_xlabel(x_label)
+        if i % ncols == 0:
+            ax.set_ylabel(y_label)
+    for ax in flat[len(panels) :]:
+        ax.set_visible(False)
+    handles = []
+    if dims:
+        plain = len(rests) > 1  # the colours alone, the markers in black after them
+        for i, f in enumerate(firsts):
+            handles.append(Line2D([], [], color=colour(i), lw=1.3, marker=None if plain else "o"))
+            handles[-1].set_label(_line_label(dims[:1], f))
+        if plain:
+            for j, r in enumerate(rests):
+                handles.append(Line2D([], [], color="#404040", **_marker(j, len(rests))))
+                handles[-1].set_label(_line_label(dims[1:], r))
+    fig.tight_layout()
+    if handles:
+        fig.legend(
+            handles=handles,
+            loc="upper center",
+            bbox_to_anchor=(0.5, 0.0),
+            ncol=min(len(handles), 4),
+            fontsize=7,
+            frameon=False,
+        )
+    return fig

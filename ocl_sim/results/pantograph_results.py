@@ -74,6 +74,9 @@ class PantographResult(ContractModel):
     name: str
     mean_N: Number
     """Mean contact force F_m (9.2; Tables A.6–A.8; Table 2: ±2.5 N) [N]."""
+    median_N: Number = optional_field()
+    """Median of the filtered force over the same samples (not a quantity of EN 50318; the box
+    plots of seed 004, Figure 8) [N]. Absent in older files."""
     std_N: Number
     """Standard deviation σ, divisor n − 1 (9.2; Tables A.6–A.8; Table 2: ±20 %) [N]."""
     std_0_5_N: Number

@@ -26,7 +26,14 @@ from pydantic import AfterValidator, Field, field_validator, model_validator
 from ocl_sim.results.pantograph_results import PantographResult
 from ocl_sim.spec.base import StrictModel
 
-__all__ = ["METRICS", "FieldPath", "SweepFile", "SweepSpec", "parse_field_path"]
+__all__ = [
+    "METRICS",
+    "FieldPath",
+    "SweepFile",
+    "SweepSpec",
+    "parse_field_path",
+    "template_fields",
+]
 
 _TOKEN = re.compile(
     r"""(?P<name>[A-Za-z_][A-Za-z0-9_]*)      # a field name
@@ -76,6 +83,38 @@ def parse_field_path(text: str) -> tuple[str | int, ...]:
     return tuple(loc)
 
 
+_BRACED = re.compile(r"\{([^{}]*)\}")
+
+
+def template_fields(template: str) -> list[str]:
+    """The field paths braced in a case-id template, in order
+    (``"P{operation.speed_kmh}_{catenary.layout.span_length_m}"`` → both paths).
+
+    Raises
+    ------
+    ValueError
+        If a brace is unmatched, a pair of braces is empty or holds no field path.
+    """
+    fields = []
+    for m in _BRACED.finditer(template):
+        text = m.group(1).strip()
+        if not text:
+            raise ValueError(f"empty braces at character {m.start() + 1}, expected {{field.path}}")
+        parse_field_path(text)
+        fields.append(text)
+    rest = _BRACED.sub("", template)
+    if "{" in rest or "}" in rest:
+        raise ValueError("an unmatched brace, expected {field.path} pairs")
+    if not fields:
+        raise ValueError("no {field.path}, expected the fields that tell the cases apart")
+    return fields
+
+
+def _check_template(text: str) -> str:
+    template_fields(text)
+    return text
+
+
 def _check_path(text: str) -> str:
     parse_field_path(text)
     return text
@@ -119,6 +158,10 @@ METRICS = tuple(k for k in PantographResult.model_fields if k not in _NOT_METRIC
 
 #: A field path of the scenario language (see :func:`parse_field_path`).
 FieldPath = Annotated[str, Field(min_length=1, max_length=300), AfterValidator(_check_path)]
+#: A case-id template: text with braced field paths (see :func:`template_fields`).
+CaseIdTemplate = Annotated[
+    str, Field(min_length=1, max_length=300), AfterValidator(_check_template)
+]
 #: The values one field takes (at least one, all distinct).
 Values = Annotated[list[Any], Field(min_length=1), AfterValidator(_check_distinct)]
 
@@ -146,6 +189,16 @@ class SweepSpec(StrictModel):
     ]
     """Per-pantograph metrics of ``summary.json`` plotted in ``index.html`` against the first
     varied field."""
+    case_id: CaseIdTemplate | None = None
+    """Template of the case ids, e.g. ``"P{operation.train[0].pantograph}_{operation.speed_kmh}"``:
+    each braced field path (a grid or zip field) replaced by the case's value; without it the
+    ids name the varied fields (docs/sweeps.md)."""
+    plot_x: FieldPath | None = None
+    """The varied field on the horizontal axis of the plots of ``index.html`` (numbers only);
+    default the first varied field whose values are numbers."""
+    plot_panels: Annotated[list[FieldPath], AfterValidator(_check_distinct)] = []
+    """Varied fields that split each metric plot into panels, one per combination of their
+    values; the other varied fields make the lines of a panel."""
 
     @field_validator("zip_")
     @classmethod

@@ -130,8 +130,10 @@ def test_the_run_writes_the_model(run_result, run_text):
 
 def test_the_sweep_metrics_are_result_fields():
     # summary.csv's p<i>.<metric> columns: the same values and order as before the contract,
-    # each a number of PantographResult (read by attribute); 9.4's upward movement added last
-    pinned = "mean_N std_N std_0_5_N std_5_20_N std_0_20_N max_N min_N stat_max_N stat_min_N "
+    # each a number of PantographResult (read by attribute); 9.4's upward movement added last,
+    # the median (seed 004) beside the mean
+    pinned = "mean_N median_N std_N std_0_5_N std_5_20_N std_0_20_N max_N min_N "
+    pinned += "stat_max_N stat_min_N "
     pinned += "skewness excess_kurtosis contact_loss_pct contact_loss_unfiltered_pct "
     pinned += "contact_point_range_mm max_uplift_support_mm max_contact_point_upward_mm"
     assert METRICS == tuple(pinned.split())
