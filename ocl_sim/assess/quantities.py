@@ -56,6 +56,13 @@ def target_mean_forces_N(sc: Scenario) -> list[float]:
     return out
 
 
+def mean_force_corrected(sc: Scenario) -> list[bool]:
+    """Whether each pantograph's uplift is corrected until its mean contact force meets
+    :func:`target_mean_forces_N` (False for an aerodynamic law with
+    ``mean_force_correction: false``: the force is applied, source 004)."""
+    return [getattr(p.force, "mean_force_correction", True) for p in sc.operation.train]
+
+
 def span_lengths_m(sc: Scenario) -> list[float]:
     """Length of every span of the line [m] (one value on a uniform line)."""
     cat = sc.catenary

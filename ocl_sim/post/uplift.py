@@ -14,7 +14,10 @@ displacement over the window ``[a_kj, b_kj]`` around the time ``t_kj`` at which 
 - between two consecutive pantographs the boundary is the midpoint of their passage times,
   ``(t_{k−1,j} + t_kj)/2``; at constant speed this is the instant when the two are equally far
   from the support, i.e. the window runs from half the pantograph spacing before the support
-  to half the spacing after it;
+  to half the spacing after it (a train that started from standstill,
+  ``operation.speed_profile: {kind: ramp}``, runs at constant speed over the whole analysis
+  section: its passage times there are those of :meth:`SpeedProfile.time_at_distance_s
+  <ocl_sim.model.kinematics.SpeedProfile.time_at_distance_s>`);
 - the first and the last pantograph get a symmetric window: the same half-gap on the free side;
 - a lone pantograph gets the whole record, or ``±half_window_s`` when given (which also
   overrides the midpoint rule for all pantographs).
@@ -28,6 +31,8 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+from ocl_sim.model.kinematics import SpeedProfile
 
 __all__ = [
     "SupportUplift",
@@ -45,8 +50,9 @@ def passage_times_s(
     speed_m_s: float,
     *,
     leading_x0_m: float = 0.0,
+    ramp_distance_m: float = 0.0,
 ) -> NDArray[np.float64]:
-    """Times at which each pantograph passes each support, at constant speed.
+    """Times at which each pantograph passes each support, at constant speed (after a ramp).
 
     Parameters
     ----------
@@ -59,17 +65,27 @@ def passage_times_s(
         Train speed [m/s], positive (running towards increasing chainage).
     leading_x0_m
         Chainage of the leading pantograph at ``t = 0`` [m].
+    ramp_distance_m
+        Distance ``D`` over which the train accelerated from standstill [m]
+        (:class:`~ocl_sim.model.kinematics.SpeedProfile`); 0: constant speed from ``t = 0``.
 
     Returns
     -------
     ndarray, shape (n_p, n_s)
-        ``t_kj = (x_j − x0 + d_k)/v`` [s].
+        ``t_kj = (x_j − x0 + d_k)/v`` [s]; after a ramp ``(x_j − x0 + d_k + D)/v``.
+
+    Raises
+    ------
+    ValueError
+        For a support that a pantograph passes during the ramp (the speed is not constant
+        there; the plan keeps the ramp out of the analysis section).
     """
     if not speed_m_s > 0.0:
         raise ValueError(f"speed must be positive, got {speed_m_s!r} m/s")
     x = np.atleast_1d(np.asarray(support_x_m, dtype=float))
     d = np.atleast_1d(np.asarray(pantograph_distance_m, dtype=float))
-    return (x[None, :] - leading_x0_m + d[:, None]) / speed_m_s
+    travelled = x[None, :] - leading_x0_m + d[:, None]
+    return SpeedProfile(speed_m_s, ramp_distance_m).time_at_distance_s(travelled)
 
 
 def attribution_windows_s(

@@ -42,6 +42,7 @@ __all__ = [
 #: Rows of the statistics table: summary key, label, format.
 STATISTICS_ROWS = (
     ("mean_N", "mean contact force F<sub>m</sub> [N]", "%.1f"),
+    ("median_N", "median contact force [N]", "%.1f"),
     ("std_N", "standard deviation σ [N]", "%.2f"),
     ("std_0_5_N", "σ 0–5 Hz (FFT) [N]", "%.2f"),
     ("std_5_20_N", "σ 5–20 Hz (FFT) [N]", "%.2f"),
@@ -86,9 +87,8 @@ QUANTITY_LABELS = {
 
 
 # -- the report --------------------------------------------------------------------------------
-def _model_section(scenario, model, summary: Summary) -> dict[str, Any]:
-    ms = model_summary(model, scenario)
-    wires = scenario.catenary.wires
+def _wire_rows(wires, ms) -> list[dict[str, Any]]:
+    """The wires' table of the model section (tension, mass, wave speed)."""
     n_cw = wires.contact.count
     wire_rows = [
         {
@@ -113,6 +113,22 @@ def _model_section(scenario, model, summary: Summary) -> dict[str, Any]:
                 "wave_m_s": ms.waves.stitch_wave_speed_m_s,
             }
         )
+    return wire_rows
+
+
+def _model_section(scenario, model, summary: Summary) -> dict[str, Any]:
+    ms = model_summary(model, scenario)
+    if scenario.catenary is None:
+        wire_rows = [
+            {
+                "role": "rigid rail (profile and contact wire as one beam)",
+                "tension_N": 0.0,
+                "mass_kg_m": model.wires[0].mass_per_length_kg_m,
+                "wave_m_s": None,
+            }
+        ]
+    else:
+        wire_rows = _wire_rows(scenario.catenary.wires, ms)
     tls = []
     for tl in model.tension_lengths:
         lengths = np.asarray(tl.span_length_m, dtype=float)
@@ -148,7 +164,8 @@ def _model_section(scenario, model, summary: Summary) -> dict[str, Any]:
             }
         )
     return {
-        "catenary_name": scenario.catenary.name,
+        "catenary_name": scenario.line_name,
+        "rigid_rail": scenario.catenary is None,
         "counts": ms,
         "wires": wire_rows,
         "tension_lengths": tls,

@@ -16,7 +16,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from ocl_sim.assess.quantities import target_mean_forces_N
+from ocl_sim.assess.quantities import mean_force_corrected, target_mean_forces_N
 from ocl_sim.run.postprocess import postprocess
 from ocl_sim.run.prepare import Prepared, simulate_scenario
 from ocl_sim.solve.dynamic import Simulation
@@ -71,7 +71,8 @@ def simulate_to_mean_force(
     """Passages of the train until every mean contact force is within ``tolerance_N`` of its
     target (:func:`~ocl_sim.assess.quantities.target_mean_forces_N`), at most ``max_passes``.
 
-    Each pass after the first runs with ``F + (target − mean)`` of the one before; the loop
+    Each pass after the first runs with ``F + (target − mean)`` of the one before (a
+    pantograph whose force says ``mean_force_correction: false`` keeps its force); the loop
     stops when every pantograph's miss is at most ``tolerance_N`` or after ``max_passes``
     passes, whichever comes first (the last pass's results are kept either way).
 
@@ -101,6 +102,7 @@ def simulate_to_mean_force(
         raise ValueError(f"max_passes must be at least 1, got {max_passes}")
     scenario = prep.scenario
     targets = target_mean_forces_N(scenario)
+    corrected = mean_force_corrected(scenario)
     forces = list(targets if forces_N is None else forces_N)
     walls: list[float] = []
     passes = 0
@@ -112,7 +114,10 @@ def simulate_to_mean_force(
         sim = simulate_scenario(prep, forces, progress=progress)
         results = postprocess(sim.series, scenario, prep.equilibrium.model, prep.plan)
         walls.append(time.perf_counter() - t0)
-        miss = [t - r["mean_N"] for t, r in zip(targets, results, strict=True)]
+        miss = [
+            (t - r["mean_N"]) if fixed else 0.0
+            for t, r, fixed in zip(targets, results, corrected, strict=True)
+        ]
         if max(abs(m) for m in miss) <= tolerance_N or passes >= max_passes:
             break
         forces = [f + m for f, m in zip(forces, miss, strict=True)]

@@ -1,8 +1,9 @@
 """The plan of a run: where the pantographs start, how long it lasts, what the solver gets.
 
 :func:`plan_run` places the train so that the analysis section sees no start-up transient
-(docs/dynamic.md); :func:`pantograph_inputs` and :func:`dynamic_settings` turn the scenario's
-train and ``solver`` into the solver's inputs. The target force
+(docs/dynamic.md); :func:`pantograph_inputs`, :func:`aerodynamic_ramp_forces_N` and
+:func:`dynamic_settings` turn the scenario's train, its speed profile and ``solver`` into the
+solver's inputs. The target force
 (:func:`ocl_sim.assess.quantities.target_mean_forces_N`) and the tail after the section
 (:data:`ocl_sim.post.filters.TAIL_S`) are defined once in the lower stages, which judge the
 input with the same numbers.
@@ -13,11 +14,15 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
+from numpy.typing import NDArray
+
 from ocl_sim.assess.acceptance import acceptance_advisories
 from ocl_sim.assess.discretisation import discretisation_advisories
 from ocl_sim.assess.plausibility import plan_advisories
 from ocl_sim.assess.quantities import target_mean_forces_N
 from ocl_sim.errors import ModelError
+from ocl_sim.model.kinematics import SpeedProfile
 from ocl_sim.model.model import Model
 from ocl_sim.model.pantograph import pantograph_chain, pantograph_matrices, uplift_force_for_mean
 from ocl_sim.post.filters import TAIL_S
@@ -30,9 +35,11 @@ __all__ = [
     "END_CLEARANCE_SPANS",
     "MIN_RUN_IN_SPANS",
     "RunPlan",
+    "aerodynamic_ramp_forces_N",
     "dynamic_settings",
     "pantograph_inputs",
     "plan_run",
+    "ramp_distance_m",
 ]
 
 #: Shortest run-in of every pantograph before the analysis section [spans] (see docs/dynamic.md).
@@ -62,13 +69,16 @@ class RunPlan:
     section_m
         Analysis section [m].
     run_in_m
-        Distance each pantograph runs before the analysis section [m].
+        Distance each pantograph runs before the analysis section [m], the ramp included.
     end_clearance_m
         Distance of the leading pantograph from the end of the line when the run stops [m].
     advisories
         Notes on the plan that are not errors (a short run-in, clause 8; a time step too
         coarse for the mesh or for 0–20 Hz,
         :func:`~ocl_sim.assess.discretisation.discretisation_advisories`).
+    ramp_distance_m
+        Distance of the start from standstill (``operation.speed_profile: {kind: ramp}``) [m];
+        0 at constant speed. It ends before the analysis section.
     """
 
     speed_m_s: float
@@ -79,11 +89,22 @@ class RunPlan:
     run_in_m: tuple[float, ...]
     end_clearance_m: float
     advisories: tuple[str, ...] = ()
+    ramp_distance_m: float = 0.0
 
     @property
     def x0_m(self) -> tuple[float, ...]:
         """Start chainage of each pantograph [m]."""
         return tuple(self.leading_x0_m - d for d in self.distances_m)
+
+    @property
+    def profile(self) -> SpeedProfile:
+        """The train's motion (:class:`~ocl_sim.model.kinematics.SpeedProfile`)."""
+        return SpeedProfile(self.speed_m_s, self.ramp_distance_m)
+
+    @property
+    def full_speed_run_in_m(self) -> tuple[float, ...]:
+        """Distance each pantograph runs at full speed before the analysis section [m]."""
+        return tuple(r - self.ramp_distance_m for r in self.run_in_m)
 
 
 def plan_run(model: Model, scenario: Scenario, settings: DynamicSettings | None = None) -> RunPlan:
@@ -95,6 +116,12 @@ def plan_run(model: Model, scenario: Scenario, settings: DynamicSettings | None 
     ends :data:`TAIL_S` after the rearmost pantograph left the section, and by then the leading
     one must still be :data:`END_CLEARANCE_SPANS` spans from the end of the line.
 
+    With ``operation.speed_profile: {kind: ramp, distance_m: D}`` the train starts at
+    standstill and reaches its speed after ``D`` (:mod:`ocl_sim.model.kinematics`): the ramp
+    must end before the leading pantograph reaches the section, the run lasts ``D/V`` longer
+    (the lag of the ramp behind a train at constant speed), and the run-in advisory counts the
+    run-in at full speed, after the ramp.
+
     Advisories (not errors): a run-in shorter than :data:`ADVISORY_RUN_IN_SPANS`, a time
     step too coarse for the mesh or for 0–20 Hz
     (:func:`~ocl_sim.assess.discretisation.discretisation_advisories`, with the time step and
@@ -105,10 +132,12 @@ def plan_run(model: Model, scenario: Scenario, settings: DynamicSettings | None 
     Raises
     ------
     ModelError
-        If the line is too short for that (with what to change).
+        If the line is too short for that, or the ramp does not end before the section (with
+        what to change).
     """
     op = scenario.operation
     v = op.speed_kmh / 3.6
+    ramp_m = ramp_distance_m(scenario)
     dist = tuple(float(p.distance_m) for p in op.train)
     d_max = max(dist)
     start, end = analysis_section_m(model, scenario)
@@ -136,8 +165,20 @@ def plan_run(model: Model, scenario: Scenario, settings: DynamicSettings | None 
         )
     if min(run_in) <= 0.0:
         raise ModelError("operation.start_chainage_m puts a pantograph inside the analysis section")
+    if ramp_m >= min(run_in):
+        raise ModelError(
+            f"operation.speed_profile: the ramp of {ramp_m:g} m ends at {lead0 + ramp_m:.1f} m, "
+            f"not before the analysis section begins ({start:.1f} m), where the speed must be "
+            f"constant; use a ramp shorter than {min(run_in):.0f} m "
+            f"(operation.speed_profile.distance_m) or a later section (more spans before it, or "
+            f"an earlier operation.start_chainage_m)"
+        )
     duration = (end - (lead0 - d_max)) / v + TAIL_S
-    lead_end = lead0 + v * duration
+    if ramp_m:
+        duration += ramp_m / v  # the ramp's lag behind the constant speed (kinematics)
+        lead_end = lead0 + float(SpeedProfile(v, ramp_m).distance_m(duration))
+    else:
+        lead_end = lead0 + v * duration
     clearance = x_max - lead_end
     if clearance < END_CLEARANCE_SPANS * span_max:
         raise ModelError(
@@ -146,10 +187,12 @@ def plan_run(model: Model, scenario: Scenario, settings: DynamicSettings | None 
             f"{END_CLEARANCE_SPANS * span_max:.0f} m are needed; add spans after the section"
         )
     advisories = []
-    if min(run_in) < ADVISORY_RUN_IN_SPANS * span_max:
+    full = min(run_in) - ramp_m
+    if full < ADVISORY_RUN_IN_SPANS * span_max:
+        after = f" at full speed, after the ramp of {ramp_m:g} m," if ramp_m else ""
         advisories.append(
-            f"short run-in: the leading pantograph runs {min(run_in):.0f} m "
-            f"({min(run_in) / span_max:.1f} spans of {span_max:g} m) before the analysis "
+            f"short run-in: the leading pantograph runs {full:.0f} m "
+            f"({full / span_max:.1f} spans of {span_max:g} m){after} before the analysis "
             f"section; clause 8 asks for a section free of start-up transients (measured on "
             f"the Annex A stitched line: +4 % sigma at 4.5 spans, within 1 % from 11.5; "
             f"docs/validation.md 2.3). Check with a longer run-in (more spans before the "
@@ -171,7 +214,45 @@ def plan_run(model: Model, scenario: Scenario, settings: DynamicSettings | None 
         run_in_m=run_in,
         end_clearance_m=clearance,
         advisories=tuple(advisories),
+        ramp_distance_m=ramp_m,
     )
+
+
+def ramp_distance_m(scenario: Scenario) -> float:
+    """Distance of the start from standstill of ``operation.speed_profile`` [m]; 0 for a
+    constant speed (the profile absent or ``{kind: constant}``)."""
+    prof = scenario.operation.speed_profile
+    return float(prof.distance_m) if prof is not None and prof.kind == "ramp" else 0.0
+
+
+def _speed_dependent_force_N(scenario: Scenario) -> list[float]:
+    """The part of each pantograph's head force that grows with the speed, at full speed [N]:
+    ``coefficient_N_h2_km2 · v²`` for ``kind: aerodynamic``, 0 for ``kind: mean`` (whose
+    target's uplift stays constant)."""
+    v = scenario.operation.speed_kmh
+    return [
+        float(p.force.coefficient_N_h2_km2 * v**2) if p.force.kind == "aerodynamic" else 0.0
+        for p in scenario.operation.train
+    ]
+
+
+def aerodynamic_ramp_forces_N(
+    scenario: Scenario, plan: RunPlan, t_s: NDArray[np.float64]
+) -> NDArray[np.float64] | None:
+    """The aerodynamic force ``c·v(t)²`` at the head of each pantograph during a ramp [N].
+
+    Shape ``(t_s.size, n_pantographs)`` (the solver's ``extra_head_force_N``); ``c·V²`` from
+    the end of the ramp on, 0 at standstill. Applied at the head, like the static force in this
+    formulation (the roof spring neutral at the working position): its static effect on the
+    contact force is the same wherever on the chain it acts (docs/dynamic.md). None at constant
+    speed (the force is part of the static head force then, :func:`pantograph_inputs`), and
+    where no pantograph has an aerodynamic part (``kind: mean`` only).
+    """
+    parts = _speed_dependent_force_N(scenario)
+    if not plan.ramp_distance_m or not any(parts):
+        return None
+    ratio = plan.profile.velocity_m_s(t_s) / plan.speed_m_s
+    return ratio[:, None] ** 2 * np.array(parts)[None, :]
 
 
 def pantograph_inputs(
@@ -181,10 +262,16 @@ def pantograph_inputs(
 
     The uplift is :func:`~ocl_sim.model.pantograph.uplift_force_for_mean` of the target force
     (roof spring neutral at the working position, weights part of the static force); at
-    standstill the head carries exactly that force. Bump stops and friction elements of the
-    chain go with it (:mod:`ocl_sim.solve.chain`).
+    standstill the head carries exactly that force. With a ramp (``plan.ramp_distance_m``)
+    the train starts at standstill: the uplift is that of the force at ``v = 0`` — the given
+    force less its aerodynamic part ``c·V²`` (``static_force_N`` for the target of
+    ``kind: aerodynamic``; the whole force for ``kind: mean``) — and
+    :func:`aerodynamic_ramp_forces_N` adds ``c·v(t)²`` step by step. Bump stops and friction
+    elements of the chain go with it (:mod:`ocl_sim.solve.chain`).
     """
     forces = target_mean_forces_N(scenario) if forces_N is None else forces_N
+    if plan.ramp_distance_m:
+        forces = [f - a for f, a in zip(forces, _speed_dependent_force_N(scenario), strict=True)]
     out = []
     for tp, f, x0 in zip(scenario.operation.train, forces, plan.x0_m, strict=True):
         spec = scenario.pantographs[tp.pantograph]

@@ -86,7 +86,11 @@ def postprocess(
     uplift = None
     if sup_w is not None:
         passage = passage_times_s(
-            sup_x, plan.distances_m, plan.speed_m_s, leading_x0_m=plan.leading_x0_m
+            sup_x,
+            plan.distances_m,
+            plan.speed_m_s,
+            leading_x0_m=plan.leading_x0_m,
+            ramp_distance_m=plan.ramp_distance_m,
         )
         uplift = max_uplift_at_supports(series.time_s, sup_w, passage)
     labels = support_labels(scenario)
@@ -128,6 +132,7 @@ def postprocess(
                 "index": p + 1,
                 "name": series.pantograph_names[p],
                 "mean_N": st.mean_N,
+                "median_N": st.median_N,
                 "std_N": st.std_N,
                 **{k: float(s) for k, s in zip(STANDARD_BANDS_HZ, std, strict=True)},
                 "max_N": st.max_N,

@@ -19,9 +19,15 @@ from ocl_sim.errors import ModelError, SolverError
 from ocl_sim.model.compile import compile_model
 from ocl_sim.model.options import apply_dynamic_options
 from ocl_sim.run.geometry import probe_points, support_points
-from ocl_sim.run.plan import RunPlan, dynamic_settings, pantograph_inputs, plan_run
+from ocl_sim.run.plan import (
+    RunPlan,
+    aerodynamic_ramp_forces_N,
+    dynamic_settings,
+    pantograph_inputs,
+    plan_run,
+)
 from ocl_sim.solve.banded import ColumnCacheFullError
-from ocl_sim.solve.dynamic import Simulation, simulate
+from ocl_sim.solve.dynamic import Simulation, simulate, step_times_s
 from ocl_sim.solve.equilibrium import Equilibrium, solve_equilibrium
 from ocl_sim.solve.settings import DynamicSettings
 from ocl_sim.spec.scenario import Scenario
@@ -89,13 +95,25 @@ def simulate_scenario(
 ) -> Simulation:
     """One passage of the train with the given head forces (default: the targets).
 
+    At constant speed the solver moves the train at ``plan.speed_m_s`` with constant head
+    forces (the path of every run without ``operation.speed_profile``); with a ramp it gets
+    the positions of :attr:`RunPlan.profile` and the aerodynamic force ``c·v(t)²`` per step
+    (:func:`~ocl_sim.run.plan.aerodynamic_ramp_forces_N`).
+
     Raises
     ------
     SolverError
         Also for a numerical failure inside the solver (a singular small system, an
         overflow), with what to change.
     """
-    eq = prep.equilibrium
+    eq, plan = prep.equilibrium, prep.plan
+    motion = {}
+    if plan.ramp_distance_m:
+        t = step_times_s(plan.duration_s, prep.settings.time_step_s)
+        motion = dict(
+            travel_m=plan.profile.distance_m,
+            extra_head_force_N=aerodynamic_ramp_forces_N(prep.scenario, plan, t),
+        )
     try:
         return simulate(
             eq.model,
@@ -111,6 +129,7 @@ def simulate_scenario(
             steady_arm_force_N=eq.steady_arm_force_N,
             progress=progress,
             keep_system=keep_system,
+            **motion,
         )
     except ColumnCacheFullError as exc:
         raise SolverError(

@@ -50,8 +50,11 @@ the line's and the pantographs' matrices in :mod:`ocl_sim.solve.line_system`, wh
 each step in :mod:`ocl_sim.solve.recording`.
 
 Initial state: the static equilibrium of line and pantographs raised at standstill (the same
-active-set solution with the static stiffness ``K`` and the head forces ``F0``), with zero
-velocities and accelerations; then the train runs at constant speed.
+active-set solution with the static stiffness ``K`` and the head forces ``F0``, plus the extra
+head force of ``t = 0`` where one is given), with zero velocities and accelerations; then the
+train runs at constant speed, or along the distances ``travel_m(t)`` it is given (a start from
+standstill, :mod:`ocl_sim.model.kinematics`), with an extra head force per step where given (the
+aerodynamic force ``c·v(t)²`` during such a start; weighted like every force of HHT-α).
 """
 
 from __future__ import annotations
@@ -79,7 +82,7 @@ from ocl_sim.solve.settings import DynamicSettings, HHTCoefficients, PantographI
 from ocl_sim.solve.step_state import StepConstants, StepState
 from ocl_sim.solve.stepper import advance
 
-__all__ = ["DIVERGENCE_M", "Simulation", "simulate"]
+__all__ = ["DIVERGENCE_M", "Simulation", "simulate", "step_times_s"]
 
 #: Head or wire displacement [m] taken as divergence.
 DIVERGENCE_M = 5.0
@@ -122,14 +125,22 @@ class Simulation:
     factor: BandedCholesky | None = None
 
 
+def step_times_s(duration_s: float, time_step_s: float) -> NDArray[np.float64]:
+    """The instants of a run, ``0, Δt, …, n Δt`` with ``n = ⌈duration/Δt⌉`` [s]: the rows of
+    :func:`simulate`'s ``extra_head_force_N`` and of its time histories."""
+    n_steps = int(np.ceil(duration_s / time_step_s - 1e-9))
+    return np.arange(n_steps + 1) * time_step_s
+
+
 def _static_start(
     line: LineSystem,
     eq_R: NDArray[np.float64],
     track: ContactTrack,
     pant: PantographStack,
     kc: float,
+    F_head: NDArray[np.float64],
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray, NDArray]:
-    """Static state with the pantographs raised at standstill under their static forces."""
+    """Static state with the pantographs raised at standstill under the head forces ``F_head``."""
     factor = BandedCholesky(line.K)
     cache = ColumnCache(factor, capacity=64, half_width=factor.n)
     aset = line_active_set(cache, line, eq_R, kc, 1.0)
@@ -149,13 +160,15 @@ def _static_start(
         track.valid[0].copy(),
         np.flatnonzero(aset.can_slack & (eq_R < 0.0)),  # slack at rest
         None,
-        pant.F0,
+        F_head,
     )
     return u, F, H, active, slack
 
 
-def _checked_start(line: LineSystem, R, track: ContactTrack, pant: PantographStack, kc: float):
-    """:func:`_static_start`, with the head forces of the pantographs; every one must touch."""
+def _checked_start(
+    line: LineSystem, R, track: ContactTrack, pant: PantographStack, kc: float, F_head
+):
+    """:func:`_static_start` with the head forces ``F_head``; every pantograph must touch."""
     n_p = int(pant.heads.size)
     pair_pant = track.pair_pantograph
     touching = np.bincount(pair_pant, weights=track.valid[0], minlength=n_p)
@@ -166,7 +179,7 @@ def _checked_start(line: LineSystem, R, track: ContactTrack, pant: PantographSta
             "move operation.start_chainage_m onto the line"
         )
     try:
-        u, F, H0, active, slack = _static_start(line, R, track, pant, kc)
+        u, F, H0, active, slack = _static_start(line, R, track, pant, kc, F_head)
     except np.linalg.LinAlgError as exc:
         raise SolverError(
             "the line's stiffness is singular: some part of a wire is not held by a dropper, "
@@ -179,6 +192,19 @@ def _checked_start(line: LineSystem, R, track: ContactTrack, pant: PantographSta
         bad = np.flatnonzero(Fp_start <= 0.0) + 1
         raise SolverError(f"pantograph(s) {bad.tolist()} touch no contact wire at the start")
     return u, F, H0, active, slack, Fp_start
+
+
+def _extra_head_force(extra, n_t: int, n_p: int) -> NDArray[np.float64] | None:
+    """``extra_head_force_N`` checked against the run: ``(n_t, n_p)`` finite values, or None."""
+    if extra is None:
+        return None
+    e = np.array(extra, dtype=float)
+    if e.shape != (n_t, n_p) or not np.all(np.isfinite(e)):
+        raise ValueError(
+            f"extra_head_force_N must be {n_t} x {n_p} finite values (instants x pantographs), "
+            f"got shape {e.shape}"
+        )
+    return e
 
 
 def _factorise(A) -> BandedCholesky:
@@ -232,8 +258,10 @@ def simulate(
     progress: Callable[[float], None] | None = None,
     keep_system: bool = False,
     monitor: Callable[..., None] | None = None,
+    travel_m: Callable[[NDArray[np.float64]], NDArray[np.float64]] | None = None,
+    extra_head_force_N: NDArray[np.float64] | None = None,
 ) -> Simulation:
-    """Run the pantographs along the line at constant speed.
+    """Run the pantographs along the line, at constant speed or along given distances.
 
     Parameters
     ----------
@@ -270,6 +298,15 @@ def simulate(
         line state (solver numbering), the pantograph state, the pair forces and the line's
         nonlinear force ``Σ force·e_force_dofs`` (contact and slack-dropper corrections); for
         tests of the discrete energy balance. The arrays are reused: copy what you keep.
+    travel_m
+        Distance the train has run at the times ``t`` [m] (towards increasing chainage), a
+        function of the array of :func:`step_times_s` (e.g.
+        :meth:`ocl_sim.model.kinematics.SpeedProfile.distance_m`); None: ``speed_m_s · t``.
+    extra_head_force_N
+        Force added to each pantograph's head at each instant [N], upwards, shape
+        ``(n_steps + 1, n_pantographs)`` (rows at :func:`step_times_s`): the static start
+        takes row 0 with ``static_force_N``, step ``i`` weighs the rows ``i`` and ``i − 1`` like
+        every force of HHT-α; None: none (the constant-force path, unchanged).
 
     Returns
     -------
@@ -279,20 +316,30 @@ def simulate(
     ------
     SolverError
         On a non-positive-definite matrix, divergence or a NaN, with what to change.
+    ValueError
+        If ``travel_m`` or ``extra_head_force_N`` do not match the run's instants.
     """
     t_wall = _time.perf_counter()
     dt = settings.time_step_s
-    n_steps = int(np.ceil(duration_s / dt - 1e-9))
+    t = step_times_s(duration_s, dt)
+    n_steps = t.size - 1
     coef = HHTCoefficients.hht(dt, settings.hht_alpha)
     line = LineSystem.build(model, settings)
     pant = PantographStack(pantographs)
-    t = np.arange(n_steps + 1) * dt
     x0 = np.array([p.x0_m for p in pantographs], dtype=float)
-    xs = x0[None, :] + speed_m_s * t[:, None]
+    if travel_m is None:
+        xs = x0[None, :] + speed_m_s * t[:, None]
+    else:
+        s_m = np.asarray(travel_m(t), dtype=float)
+        if s_m.shape != t.shape or not np.all(np.isfinite(s_m)):
+            raise ValueError(f"travel_m must give {t.size} finite distances, got {s_m.shape}")
+        xs = x0[None, :] + s_m[:, None]
+    extra = _extra_head_force(extra_head_force_N, t.size, int(pant.heads.size))
+    F_head = pant.F0 if extra is None else pant.F0 + extra[0]
     track = contact_track(model, static_w_m, xs, line.index, line.ground)
     kc = settings.contact_stiffness_N_m
     R = np.asarray(dropper_tension_N, dtype=float)
-    u, F, H0, active, slack, Fp_start = _checked_start(line, R, track, pant, kc)
+    u, F, H0, active, slack, Fp_start = _checked_start(line, R, track, pant, kc, F_head)
 
     t_fac = _time.perf_counter()
     factor = _factorise(coef.effective(line.M, line.C, line.K))
@@ -301,7 +348,16 @@ def simulate(
     f_rest = slack_at_rest_load(line, R)
     u_rest = None if f_rest is None else factor.solve(f_rest[: line.n])
     const = StepConstants.build(
-        coef, line, pant, track, factor, aset, u_rest, H0, with_velocity=monitor is not None
+        coef,
+        line,
+        pant,
+        track,
+        factor,
+        aset,
+        u_rest,
+        H0,
+        with_velocity=monitor is not None,
+        head_extra=extra,
     )
     state = StepState.start(const, u, F, active, slack, Fp_start)
     rec = Recorder(line, track, pant.n, n_steps, support_points, probes, section_m)

@@ -38,7 +38,9 @@ class StepConstants:
     small system ``aset``, ``S = [M C (K)]`` in CSR arrays and ``u_rest`` (response to the
     rest load of droppers slack at rest, or ``None``).
     Pantographs: the stack ``pant``, the effective matrix ``Ap``, its inverse and the inverse's
-    head rows and columns, the chain elements (``None`` without any), the unit head loads.
+    head rows and columns, the chain elements (``None`` without any), the unit head loads, and
+    ``head_extra``: the extra head force at every instant, ``(n_steps + 1, n_p)`` [N], or
+    ``None`` (the constant head force alone).
     Pairs: pantograph and head DOF of each pair, static head heights of the pairs and the
     contact track's arrays (valid, dofs, shape, static heights with ``nan`` as 0).
     """
@@ -82,6 +84,7 @@ class StepConstants:
     dofs_all: NDArray[np.intp]
     shape_all: FloatArray
     height_all: FloatArray
+    head_extra: FloatArray | None = None
 
     @classmethod
     def build(
@@ -95,8 +98,10 @@ class StepConstants:
         u_rest: FloatArray | None,
         H_ref: FloatArray,
         with_velocity: bool,
+        head_extra: FloatArray | None = None,
     ) -> StepConstants:
-        """The constants of a run; ``H_ref`` the absolute head heights at the static start."""
+        """The constants of a run; ``H_ref`` the absolute head heights at the static start,
+        ``head_extra`` the extra head forces per instant (or None)."""
         w, alpha = coef.w, coef.alpha
         n = line.n
         S = sp.hstack([line.M, line.C] + ([line.K] if alpha != 0.0 else [])).tocsr()
@@ -147,6 +152,7 @@ class StepConstants:
             dofs_all=track.dofs,
             shape_all=track.shape,
             height_all=np.nan_to_num(track.static_height_m),
+            head_extra=head_extra,
         )
 
 

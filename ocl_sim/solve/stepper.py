@@ -74,14 +74,20 @@ def _line_predictor(c: StepConstants, s: StepState, ue: FloatArray) -> None:
         ue_n += c.u_rest
 
 
-def _pantograph_rhs(c: StepConstants, s: StepState) -> FloatArray:
-    """Right-hand side of the pantographs' effective system, without this step's forces."""
+def _pantograph_rhs(c: StepConstants, s: StepState, i: int) -> FloatArray:
+    """Right-hand side of the pantographs' effective system of step ``i``, without this step's
+    contact forces: the constant head force, and the extra head force of the instants ``i`` and
+    ``i − 1`` weighted ``(1 + α) e_i − α e_{i−1}`` like every force of HHT-α (only where
+    there is one: the constant-force path is the same arithmetic as without)."""
     pant, w, alpha, d0, d2 = c.pant, c.w, c.alpha, c.d0, c.d2
     z, zv, za = s.z, s.zv, s.za
     rp = pant.M @ (c.c0 * z + c.c1 * zv + c.c2 * za) + pant.C @ (
         (w * d0) * z - c.pC_v * zv - (w * d2) * za
     )
     rp += pant.head_force
+    if c.head_extra is not None:
+        e = c.head_extra
+        rp[pant.heads] += e[i] if alpha == 0.0 else w * e[i] - alpha * e[i - 1]
     if alpha != 0.0:
         rp += alpha * (pant.K @ z)
         rp[pant.heads] += alpha * s.prev_Fp
@@ -158,7 +164,7 @@ def advance(c: StepConstants, s: StepState, i: int) -> None:
     c.cache.tick()
     ue = s.buffers[i % 2]  # s.u is a view of the other buffer
     _line_predictor(c, s, ue)
-    rp = _pantograph_rhs(c, s)
+    rp = _pantograph_rhs(c, s, i)
     w = c.w
     if c.chain is None:
         dofs, shape = c.dofs_all[i], c.shape_all[i]

@@ -1,4 +1,5 @@
-"""Operation: speed, the pantographs of the train, their spacing and forces (clause 8)."""
+"""Operation: speed and speed profile, the pantographs of the train, their spacing and forces
+(clause 8)."""
 
 from typing import Annotated, Literal
 
@@ -21,9 +22,36 @@ class AerodynamicForceSpec(StrictModel):
     static_force_N: PositiveFloat
     coefficient_N_h2_km2: FiniteFloat
     """Aerodynamic coefficient [N/(km/h)²]."""
+    mean_force_correction: bool = True
+    """True: the law gives the *mean contact force* and the uplift is corrected until the run's
+    mean meets it (EN 50318 practice, :mod:`ocl_sim.run.mean_force`). False: the law gives the
+    force on the pantograph — the preload at standstill plus the aerodynamic force, as source
+    004 applies it — and the mean contact force is a result of the run."""
 
 
 ForceSpec = Annotated[MeanForceSpec | AerodynamicForceSpec, Field(discriminator="kind")]
+
+
+class ConstantSpeedSpec(StrictModel):
+    """The train runs at ``speed_kmh`` from the first instant (EN 50318 clause 8)."""
+
+    kind: Literal["constant"]
+
+
+class RampSpeedSpec(StrictModel):
+    """The train starts at standstill and reaches ``speed_kmh`` after ``distance_m``.
+
+    The run-in of ``004_…`` section 4: the preload (static force) is set at standstill, then
+    the train is accelerated to the test speed within an initial section. The law of the
+    acceleration is :mod:`ocl_sim.model.kinematics` (docs/dynamic.md, "Speed profile").
+    """
+
+    kind: Literal["ramp"]
+    distance_m: PositiveFloat
+    """Distance over which the leading pantograph accelerates from standstill [m]."""
+
+
+SpeedProfileSpec = Annotated[ConstantSpeedSpec | RampSpeedSpec, Field(discriminator="kind")]
 
 
 class TrainPantographSpec(StrictModel):
@@ -40,6 +68,9 @@ class OperationSpec(StrictModel):
     """How the train runs."""
 
     speed_kmh: PositiveFloat
+    speed_profile: SpeedProfileSpec | None = None
+    """How the train reaches ``speed_kmh``; absent: ``{kind: constant}`` (left out of the
+    resolved scenario, so that the input hashes of constant-speed scenarios stay as they were)."""
     train: Annotated[list[TrainPantographSpec], Field(min_length=1, max_length=8)]
     """The raised pantographs, leading first."""
     start_chainage_m: FiniteFloat | None = None

@@ -21,6 +21,7 @@ def offset(monkeypatch):
         return [{"mean_N": f - state["offset"]} for f in series]
 
     monkeypatch.setattr(mean_force, "target_mean_forces_N", lambda sc: [143.0, 169.0])
+    monkeypatch.setattr(mean_force, "mean_force_corrected", lambda sc: [True, True])
     monkeypatch.setattr(mean_force, "simulate_scenario", simulate)
     monkeypatch.setattr(mean_force, "postprocess", post)
     return state
@@ -62,3 +63,11 @@ def test_stops_after_max_passes(offset, monkeypatch):
     assert run.passes == mean_force.MAX_MEAN_FORCE_PASSES == len(offset["forces"])
     with pytest.raises(ValueError):
         mean_force.simulate_to_mean_force(PREP, max_passes=0)
+
+
+def test_a_pantograph_without_correction_keeps_its_force(offset, monkeypatch):
+    monkeypatch.setattr(mean_force, "mean_force_corrected", lambda sc: [False, True])
+    run = mean_force.simulate_to_mean_force(PREP)
+    assert run.passes == 2
+    assert run.forces_N == [143.0, 172.0]  # the first is applied as given, its mean a result
+    assert [r["mean_N"] for r in run.results] == [140.0, 169.0]

@@ -21,7 +21,9 @@ def test_a_full_column_cache_is_a_solver_error_with_advice(monkeypatch):
         equilibrium=SimpleNamespace(
             model=None, dropper_reference_tension_N=None, w_m=None, steady_arm_force_N=None
         ),
-        plan=SimpleNamespace(speed_m_s=1.0, duration_s=1.0, section_m=(0.0, 1.0)),
+        plan=SimpleNamespace(
+            speed_m_s=1.0, duration_s=1.0, section_m=(0.0, 1.0), ramp_distance_m=0.0
+        ),
         settings=None,
         supports=[],
         probes=[],
