@@ -244,6 +244,9 @@ def memory_estimate(sc: Scenario) -> MemoryEstimate:
     else:
         rear0 = lo + 0.5 * _first_span_m(sc, lo)
     duration = max(end - rear0, 0.0) / v + TAIL_S
+    profile = sc.operation.speed_profile
+    if profile is not None and profile.kind == "ramp":
+        duration += float(profile.distance_m) / v  # a ramp of D takes 2D/V, D/V more
     n_steps = int(math.ceil(duration / float(s.time_step_s)))
     n_p = len(dist)
     n_q = n_p * n_cw

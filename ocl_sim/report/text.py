@@ -24,6 +24,7 @@ INFORMATIVE_NOTE = (
 #: takes its labels from here.
 TEXT_FIGURES: tuple[tuple[str, str], ...] = (
     ("mean_N", "F_m [N]"),
+    ("median_N", "median [N]"),
     ("std_N", "sigma [N]"),
     ("std_0_5_N", "sigma 0-5 Hz [N]"),
     ("std_5_20_N", "sigma 5-20 Hz [N]"),

@@ -94,3 +94,6 @@ def test_three_pantographs_at_160_kmh_apply_their_force(tmp_path):
         transient, filter_edge = _window_terms_N(root / r["case"], p, summary["analysis_section_m"])
         assert abs(res["mean_N"] - balance) <= ROOF_FRICTION_N[p] + transient + filter_edge
         assert summary["run"]["passes"] == 1  # the force is applied, not corrected
+        report = (root / r["case"] / "report.html").read_text()
+        assert "Rigid overhead conductor rail" in report
+        assert "overlap / joint" in report  # the joint hatched on the force along the line
