@@ -74,6 +74,8 @@ def test_three_pantographs_at_160_kmh_apply_their_force(tmp_path):
     grid["operation.train[0].force.static_force_N"] = [90]
     grid["rigid_rail.span_length_m"] = [12]
     sweep["sweep"]["base"] = str(ROOT / "scenarios" / "ocr" / "ocr_study.yaml")
+    for key in ("plot_x", "plot_panels"):  # speed and span no longer vary
+        sweep["sweep"].pop(key)
     path = tmp_path / "part.yaml"
     path.write_text(yaml.safe_dump(sweep, sort_keys=False))
     out = tmp_path / "out"
