@@ -14,11 +14,10 @@ from pathlib import Path
 from typing import Annotated, NoReturn, TypeVar
 
 import typer
-import yaml
 
 from ocl_sim import __version__
+from ocl_sim.cli_pantograph import pantograph_app
 from ocl_sim.errors import OclError, ScenarioError
-from ocl_sim.paths import scenarios_dir
 
 T = TypeVar("T")
 
@@ -121,20 +120,9 @@ def list_scenarios(
     ] = False,
 ) -> None:
     """List the scenarios shipped with the tool (or, with --components, its components)."""
-    if components:
-        from ocl_sim.spec.library import components_listing
+    from ocl_sim.spec.library import components_listing, scenarios_listing
 
-        typer.echo(components_listing(), nl=False)
-        return
-    root = scenarios_dir()
-    for path in sorted(root.glob("*.yaml")):
-        try:
-            data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
-        except yaml.YAMLError:
-            data = {}
-        description = data.get("description", "") if isinstance(data, dict) else ""
-        typer.echo(f"{path.stem:<14} {description}")
-    typer.echo(f"({root})")
+    typer.echo((components_listing if components else scenarios_listing)(), nl=False)
 
 
 @app.command(name="compile")
@@ -389,6 +377,9 @@ def envelope(
 
     raise typer.Exit(_call(envelope_command, scenario, validated, typer.echo))
 
+
+# ocl pantograph check | show (ocl_sim/cli_pantograph.py; the lead adds fit there)
+app.add_typer(pantograph_app, name="pantograph")
 
 if __name__ == "__main__":  # pragma: no cover
     app()

@@ -1,4 +1,5 @@
-"""The shipped component library: its names for ``include: ocl:NAME`` and ``ocl list --components``.
+"""The shipped component library: its names for ``include: ocl:NAME`` and ``ocl list --components``;
+and the shipped scenarios for ``ocl list``.
 
 Components are the YAML files under ``scenarios/components/`` of the checkout or the installed
 wheel (:func:`ocl_sim.paths.scenarios_dir`), one folder per kind (``catenaries``,
@@ -22,6 +23,7 @@ __all__ = [
     "components_dir",
     "components_listing",
     "nearest_component_names",
+    "scenarios_listing",
     "shipped_components",
 ]
 
@@ -111,4 +113,19 @@ def components_listing() -> str:
             if c.kind == kind:
                 lines.append(f"  {LIBRARY_PREFIX + c.name:<{width}}  {c.description}".rstrip())
     lines.append(f"({components_dir()}; use as  include: {LIBRARY_PREFIX}NAME)")
+    return "\n".join(lines) + "\n"
+
+
+def scenarios_listing() -> str:
+    """The text of ``ocl list``: each shipped scenario's name and description, then the folder."""
+    root = scenarios_dir()
+    lines = []
+    for path in sorted(root.glob("*.yaml")):
+        try:
+            data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+        except yaml.YAMLError:
+            data = {}
+        description = data.get("description", "") if isinstance(data, dict) else ""
+        lines.append(f"{path.stem:<14} {description}")
+    lines.append(f"({root})")
     return "\n".join(lines) + "\n"

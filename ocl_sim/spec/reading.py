@@ -67,14 +67,7 @@ def read_text(path: Path, shown: str, prefix: str, loc: Loc, budget: Budget) -> 
             raise ScenarioError(
                 f"{prefix}{shown} is {_file_type(info.st_mode)}, expected a regular YAML file"
             )
-        chunks = []
-        size = 0
-        while size <= MAX_FILE_BYTES:
-            chunk = os.read(fd, min(1 << 20, MAX_FILE_BYTES + 1 - size))
-            if not chunk:
-                break
-            chunks.append(chunk)
-            size += len(chunk)
+        chunks, size = read_at_most(fd, MAX_FILE_BYTES)
     except OSError as exc:
         raise ScenarioError(
             f"{prefix}cannot read {shown} ({os_reason(exc)}), expected a readable YAML file"
@@ -94,6 +87,19 @@ def read_text(path: Path, shown: str, prefix: str, loc: Loc, budget: Budget) -> 
             f"{shown}:{line}:{col}: {where}: byte 0x{data[exc.start]:02x} is not "
             "UTF-8, expected a UTF-8 text file"
         ) from None
+
+
+def read_at_most(fd: int, limit: int) -> tuple[list[bytes], int]:
+    """The chunks of an open file up to ``limit + 1`` bytes (one more shows it is too large),
+    and their size; reads by 1 MiB, never more."""
+    chunks, size = [], 0
+    while size <= limit:
+        chunk = os.read(fd, min(1 << 20, limit + 1 - size))
+        if not chunk:
+            break
+        chunks.append(chunk)
+        size += len(chunk)
+    return chunks, size
 
 
 def os_reason(exc: BaseException) -> str:

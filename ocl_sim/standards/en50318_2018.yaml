@@ -107,6 +107,33 @@ limits_of_validation:
       - "NOTE 1 of 10.3.4: an empirically determined value based on the experience of
         European railways. The wave speed is that of IEC 60913:2024, 5.2.4 (sqrt(T/m'))."
 
+# ---------------------------------------------------------------------------------------------
+# Clause 6.3 - Validation of pantograph models (apparent mass on a test rig, eq. (3)-(5))
+# ---------------------------------------------------------------------------------------------
+pantograph_validation:
+  clause: "6.3"
+  title: "Validation of pantograph models"
+  frequency_range_Hz: [0.5, 20.0]    # "the excitation shall be from 0,5 Hz up to 20 Hz
+  frequency_step_Hz: 0.5             #  in 0,5 Hz steps" ("may be reduced at resonant frequencies")
+  low_band_Hz: [0.5, 5.0]            # "for the whole frequency range 0,5 Hz to 20 Hz and for the
+                                     #  band 0,5 Hz to 5 Hz"
+  min_accuracy_pct: 90.0             # "The accuracy Q ... shall be greater than 90 %"
+  min_measured_apparent_mass_kg: 2.0 # "frequencies with measured apparent mass below 2 kg shall be
+                                     #  excluded" (NOTE 2: "to avoid the denominator approaching zero")
+  amplitude_fraction_of_mean: 0.15   # NOTE 1: "the greater between ±15 % of the mean contact force
+  amplitude_min_N: 20.0              #  and ± 20 N usually gives representative results"
+  working_range_fraction: [0.2, 0.8] # "extension at a typical height inside of 20 % to 80 % of the
+                                     #  working range, as defined in IEC 60494-1"
+  notes:
+    - "Apparent mass m_app = F_applied / a_head (eq. (3) measured, eq. (4) model), the force
+      applied centrally to the pantograph head, sinusoidal excitation, at the predicted mean
+      contact force for the maximum design speed (6.3)."
+    - "Q by eq. (5) on the magnitudes; 'greater than 90 %' is read as Q > 90 % (strict)."
+    - "NOTE 1 (amplitude) is informative ('usually gives'); the requirement is that the
+      amplitude 'shall be high enough to overcome the static friction in the pantograph'."
+    - "The procedure follows IEC 62846:2016, 7.5 (calibration of the measurement system),
+      which is not in the source text."
+
 rayleigh_damping:
   clause: "A.2.1"
   equation: "A.1"                    # C_s = alpha M + beta K (contact and messenger wire terms)

@@ -31,7 +31,7 @@ RANK = {
 }
 
 #: Flat modules directly in ``ocl_sim/`` (the command line, the error types, the data folders).
-FLAT = {"__init__", "cli", "errors", "paths"}
+FLAT = {"__init__", "cli", "cli_pantograph", "errors", "paths"}
 
 #: Imports that may sit inside a function: optional extras and platform-only modules, which a
 #: plain install must not need at import time.
@@ -39,7 +39,7 @@ DEFERRED_ALLOWED = {"dask", "distributed", "fcntl"}
 
 #: Modules whose functions may import the package's stages: the command line loads the stage a
 #: command calls when that command runs (``ocl --help`` 0.2 s instead of 1.9 s, ocl_sim/cli.py).
-DEFERRED_STAGES_ALLOWED = {"ocl_sim.cli"}
+DEFERRED_STAGES_ALLOWED = {"ocl_sim.cli", "ocl_sim.cli_pantograph"}
 
 MAX_LINES = 400
 
@@ -63,7 +63,7 @@ def _unit(module: str) -> str:
     parts = module.split(".")
     if len(parts) == 1:
         return "__init__"
-    return parts[1]
+    return "cli" if parts[1] == "cli_pantograph" else parts[1]  # a sub-app of the command line
 
 
 def _module_level(tree: ast.Module) -> set[int]:

@@ -25,6 +25,7 @@ from ocl_sim.standards import (
     dynamic_tables,
     en50367,
     line_tests,
+    pantograph_validation,
     reference_model,
     source,
     static_tables,
@@ -970,7 +971,7 @@ def _digest(name: str) -> str:
 # source text above passed. It changes with any digit; after an intended edit, run the source
 # comparison (seed texts present) and then update the digest.
 PINNED_DIGESTS = {
-    source.EN50318_FILE: "b5c8abb4bf01b57a",
+    source.EN50318_FILE: "9f61b7cb8382fd1f",  # + pantograph_validation (6.3)
     # en50367.yaml: statistical_minimum (min_N 0) and steady_arm_uplift (factor 2) added for
     # the acceptance target; neither is a transcribed table value (docs/acceptance.md)
     source.EN50367_FILE: "cdc0e392949d2097",
@@ -988,3 +989,20 @@ def test_speed_allowance_of_10_3_4_is_the_source_text():
     assert analysis.speed_allowance_wave_fraction() == 0.05
     text = "\n".join(_seed(_EN50318_TEXT))
     assert "validation speed increased by 5 % of the wave propagation velocity" in text
+
+
+def test_pantograph_validation_of_6_3_is_the_source_text():
+    v = pantograph_validation.pantograph_validation()
+    text = "\n".join(_seed(_EN50318_TEXT))
+    assert "the excitation shall be from 0,5 Hz up to 20 Hz in 0,5 Hz steps" in text
+    assert (v.frequency_range_Hz, v.frequency_step_Hz) == ((0.5, 20.0), 0.5)
+    assert "for the whole frequency range 0,5 Hz to 20 Hz and for the band 0,5 Hz to 5 Hz" in text
+    assert v.low_band_Hz == (0.5, 5.0)
+    assert "The accuracy Q of the simulation model shall be greater than 90 %" in text
+    assert v.min_accuracy_pct == 90.0
+    assert "frequencies with measured apparent mass below 2 kg shall be excluded" in text
+    assert v.min_measured_apparent_mass_kg == 2.0
+    assert "the greater between $\\pm 15\\%$ of the mean contact force and ± 20 N" in text
+    assert (v.amplitude_fraction_of_mean, v.amplitude_min_N) == (0.15, 20.0)
+    assert "inside of 20 % to 80 % of the working range" in text
+    assert v.working_range_fraction == (0.2, 0.8)
