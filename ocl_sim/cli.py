@@ -329,9 +329,16 @@ def certify(
     jobs: Annotated[
         int | None, typer.Option("--jobs", "-j", help="Worker processes (default: one per CPU).")
     ] = None,
+    pantograph: Annotated[
+        list[str] | None,
+        typer.Option(
+            help="PANTO.yaml=RIG.csv[@MEAN_FORCE_N]: a rig curve of a pantograph of "
+            "the cases (6.3, docs/pantograph.md); repeatable."
+        ),
+    ] = None,
 ) -> None:
-    """Validation certificate (Figure 1): static checks (7.3), desktop assessment (11) and
-    line-test validation (10), run in parallel.
+    """Validation certificate (Figure 1): pantograph models against rig curves (6.3), static
+    checks (7.3), desktop assessment (11) and line-test validation (10), run in parallel.
 
     Without scenarios: the validation suite (Annex A combinations 1-5, annexB1, annexB2 and the
     static checks of their lines). Writes OUTPUT/certificate.html and certificate.json beside
@@ -340,7 +347,7 @@ def certify(
     """
     from ocl_sim.batch.certify import write_certificate
 
-    cert = _call(write_certificate, scenarios or None, output, jobs=jobs, echo=typer.echo)
+    cert = _call(write_certificate, scenarios or None, output, jobs, typer.echo, pantograph or ())
     n_pass = sum(1 for c in cert["cases"] if c["passed"])
     typer.echo(
         f"certificate: {cert['verdict'].upper()} ({n_pass}/{len(cert['cases'])} cases passed)"

@@ -9,7 +9,9 @@ into the output folder, beside one results folder per case (each run with its
 
 A case passes when it has checks and all of them pass; a case without checks (a dynamic target
 the tool cannot compare yet) is *not assessed* and does not pass. The certificate passes when
-every case passes.
+every case passes and no pantograph model fails its rig comparison (6.3, the first step of
+Figure 1: :mod:`ocl_sim.batch.certify_pantograph`; a model without rig data is *not assessed*
+and does not fail the certificate, docs/pantograph.md).
 
 This module plans and runs the cases and puts the certificate together; the fields of each
 entry, the process and inputs sections and the two files come from
@@ -32,6 +34,12 @@ from typing import Any
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.assess.static_check import run_static_check
 from ocl_sim.assess.validity import coverage, scenario_facts
+from ocl_sim.batch.certify_pantograph import (
+    load_rig_inputs,
+    match_rig_inputs,
+    pantograph_step,
+    used_pantographs,
+)
 from ocl_sim.batch.executors import default_jobs
 from ocl_sim.batch.workers import die_with_parent
 from ocl_sim.errors import OclError, ScenarioError
@@ -39,6 +47,7 @@ from ocl_sim.paths import scenarios_dir
 from ocl_sim.report.certificate import (
     certificate_json_text,
     inputs_section,
+    pantograph_process_step,
     process_section,
     render_certificate_html,
     run_entry_fields,
@@ -206,8 +215,12 @@ def run_case(case: Case, output_dir: str) -> dict[str, Any]:
     return entry
 
 
-def certificate_verdict(cases: list[dict]) -> str:
-    """``"pass"`` when there are cases and every one passed, else ``"fail"``."""
+def certificate_verdict(cases: list[dict], pantographs: dict | None = None) -> str:
+    """``"pass"`` when there are cases, every one passed and the pantograph step (6.3) did not
+    fail (``pantographs``: the block of :func:`ocl_sim.batch.certify_pantograph.pantograph_step`;
+    *not assessed* does not fail), else ``"fail"``."""
+    if pantographs is not None and pantographs["verdict"] == "fail":
+        return "fail"
     return "pass" if cases and all(c["passed"] for c in cases) else "fail"
 
 
@@ -216,6 +229,7 @@ def write_certificate(
     output_dir: Path,
     jobs: int | None = None,
     echo: Callable[[str], None] | None = None,
+    pantographs: Sequence[str] = (),
 ) -> dict[str, Any]:
     """Run the cases of ``paths`` (default: :data:`SUITE`) and write the certificate.
 
@@ -230,7 +244,10 @@ def write_certificate(
         Worker processes (default :func:`ocl_sim.batch.executors.default_jobs`); 1 runs in
         this process.
     echo
-        Called with one line per finished case.
+        Called with one line per pantograph model and per finished case.
+    pantographs
+        ``PANTO.yaml=RIG.csv[@MEAN_FORCE_N]`` texts (``--pantograph``): rig curves of the
+        cases' pantograph models, compared first (6.3); read and matched before any case runs.
 
     Returns
     -------
@@ -239,6 +256,9 @@ def write_certificate(
     """
     files = list(paths) if paths else default_scenarios()
     cases = plan_cases(files)
+    rigs = load_rig_inputs(pantographs)  # bad input: exit 2 before anything runs
+    used = used_pantographs(files)
+    match_rig_inputs(rigs, used)
     output_dir = Path(output_dir)
     # before anything runs: the folder, the case folders and the certificate files
     check_output_folder(output_dir, ["static", *(c.id for c in cases if c.kind != "static")])
@@ -247,11 +267,12 @@ def write_certificate(
     for name in ("certificate.json", "certificate.html"):
         if (output_dir / name).is_dir():
             raise ScenarioError(f"{output_dir / name}: is a folder, expected a file you can write")
+    t0 = time.perf_counter()
+    panto = pantograph_step(rigs, used, echo)  # Figure 1's first step; raises before mkdir
     output_dir.mkdir(parents=True, exist_ok=True)
     clean_stale(output_dir)  # what killed runs left (never a live writer's)
     clean_stale(output_dir / "static")
     n = jobs if jobs is not None else default_jobs(len(cases))
-    t0 = time.perf_counter()
     results: dict[str, dict] = {}
 
     def done(entry: dict) -> None:
@@ -284,14 +305,15 @@ def write_certificate(
                 done(fut.result())
     entries = [results[c.id] for c in cases]
     cert = {
-        "verdict": certificate_verdict(entries),
+        "verdict": certificate_verdict(entries, panto),
         "standard": "IEC 63453 / EN 50318:2018",
         "tool": tool_identity(),
         "date": now_utc(),
         "machine": machine_identity(),
         "jobs": n,
         "wall_time_s": time.perf_counter() - t0,
-        "process": process_section(entries, STAGES),
+        "process": [pantograph_process_step(panto), *process_section(entries, STAGES)],
+        "pantographs": panto,
         "coverage": coverage(entries),
         "cases": entries,
         "inputs": inputs_section(entries),

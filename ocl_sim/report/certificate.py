@@ -19,6 +19,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from ocl_sim.assess.checks import shown_decimals
+from ocl_sim.report.pantograph import apparent_mass_svg
 from ocl_sim.report.templating import environment
 from ocl_sim.report.text import number_text
 from ocl_sim.results.contract import Summary
@@ -27,6 +28,8 @@ from ocl_sim.results.summary import json_text
 __all__ = [
     "certificate_json_text",
     "inputs_section",
+    "pantograph_plots",
+    "pantograph_process_step",
     "process_section",
     "render_certificate_html",
     "run_entry_fields",
@@ -170,9 +173,53 @@ def inputs_section(cases: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
     }
 
 
+def pantograph_process_step(block: Mapping[str, Any]) -> dict[str, Any]:
+    """The first step of Figure 1, the pantograph models (6.3), as a ``process`` row: its
+    ``cases`` are the names of the models; ``verdict`` pass, fail or not assessed.
+
+    ``block``: ``certificate.json`` ``pantographs``
+    (:func:`ocl_sim.batch.certify_pantograph.pantograph_step`).
+    """
+    return {
+        "kind": "pantograph",
+        "title": block["title"],
+        "clause": block["clause"],
+        "cases": [m["name"] for m in block["models"]],
+        "verdict": block["verdict"],
+    }
+
+
+def pantograph_plots(block: Mapping[str, Any] | None) -> dict[str, str]:
+    """SVG of model and measured apparent mass (log–log, 6.3) per assessed model, by
+    ``model_key``; measured points below the NOTE 2 limit dashed off, band edges dotted."""
+    out: dict[str, str] = {}
+    for m in (block or {}).get("models", []):
+        if not m.get("assessed"):
+            continue
+        check = m["check"]
+        f = [p["frequency_Hz"] for p in check["points"]]
+        curves = [
+            {
+                "label": "model",
+                "frequency_Hz": f,
+                "mass_kg": [p["model_kg"] for p in check["points"]],
+            },
+            {
+                "label": "measured (rig)",
+                "frequency_Hz": f,
+                "mass_kg": [p["measured_kg"] for p in check["points"]],
+            },
+        ]
+        bands = [(b["low_Hz"], b["high_Hz"]) for b in check["bands"]]
+        out[m["model_key"]] = apparent_mass_svg(curves, check["excluded_below_kg"], bands)
+    return out
+
+
 def render_certificate_html(cert: Mapping[str, Any]) -> str:
-    """Render ``certificate.html`` from the certificate data (``templates/certificate.html``)."""
-    return environment().get_template("certificate.html").render(cert=cert)
+    """Render ``certificate.html`` from the certificate data (``templates/certificate.html``);
+    a certificate without a ``pantographs`` block (older ones) renders without that section."""
+    plots = pantograph_plots(cert.get("pantographs"))
+    return environment().get_template("certificate.html").render(cert=cert, plots=plots)
 
 
 def certificate_json_text(cert: Mapping[str, Any]) -> str:
