@@ -13,11 +13,13 @@ under test) builds it with :mod:`ocl_sim.model` directly; these are the lines ma
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 
 from ocl_sim.errors import ScenarioError
@@ -345,3 +347,40 @@ def summary_dict(
 def summary_model(**kwargs: Any) -> Summary:
     """:func:`summary_dict` as a :class:`Summary`."""
     return Summary.model_validate(summary_dict(**kwargs))
+
+
+# -- pantograph apparent mass (6.3), written out independently of ocl_sim ------------------
+def chain_apparent_mass(stages: list[dict], f_Hz) -> np.ndarray:
+    """F/a at the head of a chain (head first, last stage to the roof), written out here from
+    the equations of motion: (K − ω²M + iωC) X = e_0 F, a = −ω² X_0."""
+    n = len(stages)
+    out = []
+    for f in f_Hz:
+        w = 2 * math.pi * f
+        A = np.zeros((n, n), dtype=complex)
+        for i, s in enumerate(stages):
+            z = s["stiffness_N_m"] + 1j * w * s["damping_Ns_m"]  # connection i: stage i to i+1
+            A[i, i] += z - w * w * s["mass_kg"]
+            if i + 1 < n:
+                A[i + 1, i + 1] += z
+                A[i, i + 1] -= z
+                A[i + 1, i] -= z
+        rhs = np.zeros(n)
+        rhs[0] = 1.0
+        out.append(1.0 / (-w * w * np.linalg.solve(A, rhs)[0]))
+    return np.array(out)
+
+
+def q_eq5(f, m_model, m_meas, band_Hz) -> float:
+    """Eq. (5) of 6.3 as printed, over the measured points of the band at or above 2 kg
+    (NOTE 2), on magnitudes."""
+    pts = [
+        (fi, abs(a), abs(b))
+        for fi, a, b in zip(f, m_model, m_meas, strict=True)
+        if band_Hz[0] <= fi <= band_Hz[1] and abs(b) >= 2.0
+    ]
+    total = sum(
+        (pts[i + 1][0] - pts[i][0]) * abs(1 - math.log(pts[i][1]) / math.log(pts[i][2]))
+        for i in range(len(pts) - 1)
+    )
+    return (1 - total / (pts[-1][0] - pts[0][0])) * 100

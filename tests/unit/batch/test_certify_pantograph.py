@@ -9,11 +9,11 @@ here as printed.
 """
 
 import json
-import math
 
 import numpy as np
 import pytest
 import yaml
+from builders import chain_apparent_mass, q_eq5
 from typer.testing import CliRunner
 
 from ocl_sim.assess.inputs import load_scenario
@@ -35,41 +35,6 @@ AC = PANTOS / "annexA_ac.yaml"
 ID1 = scenarios_dir() / "annexA_id1.yaml"  # the AC pantograph (Table A.5)
 B1 = scenarios_dir() / "annexB1.yaml"  # the pantograph of Table B.39
 F_HZ = 0.5 * np.arange(1, 41)  # 6.3: 0.5 Hz to 20 Hz in 0.5 Hz steps
-
-
-def _apparent_mass(stages, f_Hz):
-    """F/a at the head of a chain (head first, last stage to the roof):
-    (K − ω²M + iωC) X = e_0 F, a = −ω² X_0."""
-    n = len(stages)
-    out = []
-    for f in f_Hz:
-        w = 2 * math.pi * f
-        A = np.zeros((n, n), dtype=complex)
-        for i, s in enumerate(stages):
-            z = s["stiffness_N_m"] + 1j * w * s["damping_Ns_m"]
-            A[i, i] += z - w * w * s["mass_kg"]
-            if i + 1 < n:
-                A[i + 1, i + 1] += z
-                A[i, i + 1] -= z
-                A[i + 1, i] -= z
-        rhs = np.zeros(n)
-        rhs[0] = 1.0
-        out.append(1.0 / (-w * w * np.linalg.solve(A, rhs)[0]))
-    return np.array(out)
-
-
-def _q_eq5(f, m_model, m_meas, band_Hz):
-    """Eq. (5) as printed over the measured points of the band at or above 2 kg (NOTE 2)."""
-    pts = [
-        (fi, abs(a), abs(b))
-        for fi, a, b in zip(f, m_model, m_meas, strict=True)
-        if band_Hz[0] <= fi <= band_Hz[1] and abs(b) >= 2.0
-    ]
-    total = sum(
-        (pts[i + 1][0] - pts[i][0]) * abs(1 - math.log(pts[i][1]) / math.log(pts[i][2]))
-        for i in range(len(pts) - 1)
-    )
-    return (1 - total / (pts[-1][0] - pts[0][0])) * 100
 
 
 def _stages(path=AC):
@@ -97,7 +62,7 @@ def _step(tmp_path, measured, scenarios=(ID1, B1), panto="ocl:pantographs/annexA
 
 def test_own_curve_q_100_and_the_pantograph_without_rig_data_not_assessed(tmp_path):
     lines = []
-    csv = _csv(tmp_path / "rig.csv", _apparent_mass(_stages(), F_HZ))
+    csv = _csv(tmp_path / "rig.csv", chain_apparent_mass(_stages(), F_HZ))
     rigs = cp.load_rig_inputs([f"ocl:pantographs/annexA_ac={csv}"])
     block = cp.pantograph_step(rigs, cp.used_pantographs([ID1, B1]), lines.append)
     ac, b1 = block["models"]
@@ -117,15 +82,15 @@ def test_own_curve_q_100_and_the_pantograph_without_rig_data_not_assessed(tmp_pa
     ok = [{"passed": True}]
     assert certify.certificate_verdict(ok, block) == "pass"
     assert certify.certificate_verdict([{"passed": False}], block) == "fail"
-    only_ac = _step(tmp_path, _apparent_mass(_stages(), F_HZ), scenarios=(ID1,))
+    only_ac = _step(tmp_path, chain_apparent_mass(_stages(), F_HZ), scenarios=(ID1,))
     assert only_ac["verdict"] == "pass"
 
 
 def test_a_20_percent_heavier_head_gives_the_q_of_eq_5(tmp_path):
-    measured = _apparent_mass(_head_scaled(1.2), F_HZ)
-    model = _apparent_mass(_stages(), F_HZ)
-    q_full = _q_eq5(F_HZ, model, measured, (0.5, 20.0))
-    q_low = _q_eq5(F_HZ, model, measured, (0.5, 5.0))
+    measured = chain_apparent_mass(_head_scaled(1.2), F_HZ)
+    model = chain_apparent_mass(_stages(), F_HZ)
+    q_full = q_eq5(F_HZ, model, measured, (0.5, 20.0))
+    q_low = q_eq5(F_HZ, model, measured, (0.5, 5.0))
     assert q_full < 100.0 - 1e-3 and q_low < 100.0 - 1e-3  # the change is seen
     ac = _step(tmp_path, measured)["models"][0]
     # both sides double precision from the same formula: rounding ~1e-12 % in Q
@@ -135,8 +100,8 @@ def test_a_20_percent_heavier_head_gives_the_q_of_eq_5(tmp_path):
 
 
 def test_a_failed_pantograph_model_fails_the_certificate(tmp_path):
-    measured = _apparent_mass(_head_scaled(3.0), F_HZ)
-    q_full = _q_eq5(F_HZ, _apparent_mass(_stages(), F_HZ), measured, (0.5, 20.0))
+    measured = chain_apparent_mass(_head_scaled(3.0), F_HZ)
+    q_full = q_eq5(F_HZ, chain_apparent_mass(_stages(), F_HZ), measured, (0.5, 20.0))
     assert q_full < 90.0  # the premise: a head three times as heavy fails 6.3
     block = _step(tmp_path, measured)
     assert block["models"][0]["verdict"] == "fail" and block["verdict"] == "fail"
@@ -146,10 +111,10 @@ def test_a_failed_pantograph_model_fails_the_certificate(tmp_path):
 
 def test_the_model_is_matched_by_its_parameters_not_its_name(tmp_path):
     # ocr_p1 has the parameters of Table A.5 AC under another name and other labels
-    block = _step(tmp_path, _apparent_mass(_stages(), F_HZ), panto=str(PANTOS / "ocr_p1.yaml"))
+    block = _step(tmp_path, chain_apparent_mass(_stages(), F_HZ), panto=str(PANTOS / "ocr_p1.yaml"))
     assert block["models"][0]["assessed"] and block["models"][0]["used_by"] == ["annexA_id1/AC"]
     with pytest.raises(ScenarioError, match="not the pantograph of any certified case"):
-        _step(tmp_path, _apparent_mass(_stages(), F_HZ), panto="ocl:pantographs/annexA_dc")
+        _step(tmp_path, chain_apparent_mass(_stages(), F_HZ), panto="ocl:pantographs/annexA_dc")
     assert cp.model_key(cp.load_rig_inputs([f"{AC}={tmp_path / 'rig.csv'}"])[0].spec) != (
         cp.model_key(cp.used_pantographs([B1])[0].spec)
     )
@@ -181,7 +146,7 @@ def _write_stubbed(tmp_path, monkeypatch, head_factor):
         }
 
     monkeypatch.setattr(certify, "run_case", fake_case)
-    csv = _csv(tmp_path / "rig.csv", _apparent_mass(_head_scaled(head_factor), F_HZ))
+    csv = _csv(tmp_path / "rig.csv", chain_apparent_mass(_head_scaled(head_factor), F_HZ))
     out = tmp_path / "cert"
     cert = certify.write_certificate(
         [ID1, B1], out, jobs=1, pantographs=[f"ocl:pantographs/annexA_ac={csv}"]
@@ -257,7 +222,7 @@ def _certify(tmp_path, *options):
     ],
 )
 def test_bad_option_exits_2_before_any_case_runs(tmp_path, make, expected):
-    _csv(tmp_path / "rig.csv", _apparent_mass(_stages(), F_HZ))
+    _csv(tmp_path / "rig.csv", chain_apparent_mass(_stages(), F_HZ))
     (tmp_path / "bad.csv").write_text("frequency_Hz,apparent_mass_kg\n0.5,3\n1.0,abc\n")
     result, out = _certify(tmp_path, make(tmp_path))
     assert result.exit_code == 2, result.output

@@ -3,11 +3,11 @@ docs/pantograph.md): the Q of eq. (5) of 6.3 against an independent computation,
 status, the files written, and bad input refused before anything is written."""
 
 import json
-import math
 
 import numpy as np
 import pytest
 import yaml
+from builders import chain_apparent_mass, q_eq5
 from typer.testing import CliRunner
 
 from ocl_sim.cli import app
@@ -19,42 +19,6 @@ CHECK = ["pantograph", "check"]
 AC = scenarios_dir() / "components" / "pantographs" / "annexA_ac.yaml"
 FRICTION = scenarios_dir() / "components" / "pantographs" / "ocr_p2.yaml"
 F_HZ = 0.5 * np.arange(1, 41)  # 6.3: 0.5 Hz to 20 Hz in 0.5 Hz steps
-
-
-def _q_eq5(f, m_model, m_meas, band_Hz) -> float:
-    """Eq. (5) of 6.3 as printed, a plain loop: the measured points of the band at or above
-    2 kg (NOTE 2), magnitudes, f_1 and f_n the first and last of them."""
-    pts = [
-        (fi, abs(a), abs(b))
-        for fi, a, b in zip(f, m_model, m_meas, strict=True)
-        if band_Hz[0] <= fi <= band_Hz[1] and abs(b) >= 2.0
-    ]
-    total = 0.0
-    for i in range(len(pts) - 1):
-        total += (pts[i + 1][0] - pts[i][0]) * abs(1 - math.log(pts[i][1]) / math.log(pts[i][2]))
-    return (1 - total / (pts[-1][0] - pts[0][0])) * 100
-
-
-def _apparent_mass(stages: list[dict], f_Hz) -> np.ndarray:
-    """F/a at the head of a chain (head first, last stage to the roof), written out here from
-    the equations of motion: (K − ω²M + iωC) X = e_0 F, a = −ω² X_0."""
-    n = len(stages)
-    out = []
-    for f in f_Hz:
-        w = 2 * math.pi * f
-        A = np.zeros((n, n), dtype=complex)
-        for i, s in enumerate(stages):
-            z = s["stiffness_N_m"] + 1j * w * s["damping_Ns_m"]  # connection i: stage i to i+1
-            A[i, i] += z - w * w * s["mass_kg"]
-            if i + 1 < n:
-                A[i + 1, i + 1] += z
-                A[i, i + 1] -= z
-                A[i + 1, i] -= z
-        rhs = np.zeros(n)
-        rhs[0] = 1.0
-        x0 = np.linalg.solve(A, rhs)[0]
-        out.append(1.0 / (-w * w * x0))
-    return np.array(out)
 
 
 def _stages(path) -> list[dict]:
@@ -71,7 +35,7 @@ def _write_csv(path, f_Hz, m, phase=True):
 
 
 def test_own_curve_gives_q_100_and_passes(tmp_path):
-    csv = _write_csv(tmp_path / "rig.csv", F_HZ, _apparent_mass(_stages(AC), F_HZ))
+    csv = _write_csv(tmp_path / "rig.csv", F_HZ, chain_apparent_mass(_stages(AC), F_HZ))
     out = tmp_path / "out"
     result = runner.invoke(
         app, ["pantograph", "check", str(AC), "--measured", str(csv), "-o", str(out)]
@@ -87,7 +51,7 @@ def test_own_curve_gives_q_100_and_passes(tmp_path):
     assert data["verdict"] == "pass"
     assert data["tool"].startswith("ocl-sim ")
     assert len(data["points"]) == 40
-    for p, m in zip(data["points"], _apparent_mass(_stages(AC), F_HZ), strict=True):
+    for p, m in zip(data["points"], chain_apparent_mass(_stages(AC), F_HZ), strict=True):
         assert p["model_kg"] == pytest.approx(abs(m), rel=1e-12)
         assert p["measured_kg"] == pytest.approx(abs(m), rel=1e-15)
         assert p["model_phase_deg"] == pytest.approx(p["measured_phase_deg"], abs=1e-9)
@@ -103,10 +67,10 @@ def test_curve_of_a_20_percent_heavier_head_gives_the_q_of_eq_5(tmp_path):
     stages = _stages(AC)
     assert stages[0]["label"] == "m3"  # the head of Figure A.4
     heavier = [dict(stages[0], mass_kg=1.2 * stages[0]["mass_kg"]), *stages[1:]]
-    measured = _apparent_mass(heavier, F_HZ)
-    model = _apparent_mass(stages, F_HZ)
-    q_full = _q_eq5(F_HZ, model, measured, (0.5, 20.0))
-    q_low = _q_eq5(F_HZ, model, measured, (0.5, 5.0))
+    measured = chain_apparent_mass(heavier, F_HZ)
+    model = chain_apparent_mass(stages, F_HZ)
+    q_full = q_eq5(F_HZ, model, measured, (0.5, 20.0))
+    q_low = q_eq5(F_HZ, model, measured, (0.5, 5.0))
     assert q_full < 100.0 - 1e-3 and q_low < 100.0 - 1e-3  # the change is seen
     expected_exit = 0 if (q_full > 90.0 and q_low > 90.0) else 1
     csv = _write_csv(tmp_path / "rig.csv", F_HZ, measured, phase=False)
@@ -160,7 +124,7 @@ def test_bad_pantograph_file_exits_2(tmp_path, monkeypatch):
     (tmp_path / "p.yaml").write_text(
         "name: x\nstages:\n  - {mass_kg: -1, stiffness_N_m: 1, damping_Ns_m: 0}\n"
     )
-    _write_csv(tmp_path / "rig.csv", F_HZ, _apparent_mass(_stages(AC), F_HZ))
+    _write_csv(tmp_path / "rig.csv", F_HZ, chain_apparent_mass(_stages(AC), F_HZ))
     result = runner.invoke(app, [*CHECK, "p.yaml", "--measured", "rig.csv", "-o", "out"])
     assert result.exit_code == 2
     assert result.output.startswith("p.yaml:3:"), result.output
@@ -170,7 +134,7 @@ def test_bad_pantograph_file_exits_2(tmp_path, monkeypatch):
 
 def test_a_nonlinear_model_needs_the_mean_force(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    _write_csv(tmp_path / "rig.csv", F_HZ, _apparent_mass(_stages(AC), F_HZ))
+    _write_csv(tmp_path / "rig.csv", F_HZ, chain_apparent_mass(_stages(AC), F_HZ))
     result = runner.invoke(app, [*CHECK, str(FRICTION), "--measured", "rig.csv", "-o", "out"])
     assert result.exit_code == 2
     assert result.output.startswith("--mean-force: required"), result.output
@@ -188,10 +152,10 @@ def test_a_nonlinear_model_is_run_at_the_mean_force_and_the_note_1_amplitude(
 
     def fake(spec, f, mean_force_N, amplitude, **kwargs):
         calls.append((spec.name, mean_force_N, amplitude))
-        return _apparent_mass(_stages(AC), f)
+        return chain_apparent_mass(_stages(AC), f)
 
     monkeypatch.setattr(pantograph.rig, "apparent_mass_simulated", fake)
-    csv = _write_csv(tmp_path / "rig.csv", F_HZ, _apparent_mass(_stages(AC), F_HZ))
+    csv = _write_csv(tmp_path / "rig.csv", F_HZ, chain_apparent_mass(_stages(AC), F_HZ))
     out = tmp_path / "out"
     args = ["pantograph", "check", str(FRICTION), "--measured", str(csv), "-o", str(out)]
     result = runner.invoke(app, [*args, "--mean-force", str(mean_N)])
