@@ -14,6 +14,7 @@ import os
 from dataclasses import dataclass
 
 from ocl_sim.assess.quantities import contact_wave_speed_m_s, span_lengths_m, speed_m_s
+from ocl_sim.model.compile_rail import rail_properties, rail_sections
 from ocl_sim.post.filters import TAIL_S
 from ocl_sim.solve.banded import WINDOW_TOLERANCE
 from ocl_sim.spec.locations import Loc
@@ -103,14 +104,11 @@ def rail_extent_m(sc: Scenario) -> tuple[float, float]:
 
 def _rail_nodes(sc: Scenario, le: float) -> tuple[float, int]:
     """Nodes and supports of a rigid rail: each section's length over the element length plus
-    its supports and flanges (keys), the supports from the nominal span where not listed."""
-    rail = sc.rigid_rail
+    its supports and flanges (keys; the supports as the model places them)."""
     nodes, n_sup = 0.0, 0
-    for sec in rail.sections:
-        extent = float(sec.end_m - sec.start_m)
-        span = sec.span_length_m or rail.span_length_m
-        n = len(sec.supports_x_m) if sec.supports_x_m is not None else int(extent / span) + 2
-        nodes += extent / le + _NODES_PER_KEY * 2 * n
+    for sec in rail_sections(sc.rigid_rail):
+        n = len(sec.supports_x_m)
+        nodes += (sec.end_m - sec.start_m) / le + _NODES_PER_KEY * 2 * n
         n_sup += n
     return nodes, n_sup
 
@@ -226,10 +224,10 @@ def memory_estimate(sc: Scenario) -> MemoryEstimate:
         window_m = 2.0 * math.log(1.0 / WINDOW_TOLERANCE) * c * float(s.time_step_s)
         window_m *= math.sqrt(beta * (1.0 + alpha))
     else:  # a beam without tension: m'/(b dt^2) w = EI w(4) decays over (EI b dt^2/m')^(1/4)
-        p = sc.rigid_rail.profile
-        ei = p.youngs_modulus_kN_mm2 * 1e9 * p.second_moment_of_area_mm4 * 1e-12
-        m = p.cross_section_mm2 * 1e-6 * p.density_kg_m3
-        ell = (ei * beta * float(s.time_step_s) ** 2 / ((1.0 + alpha) * m)) ** 0.25
+        r = rail_properties(sc.rigid_rail)
+        ell = (
+            r.EI_Nm2 * beta * float(s.time_step_s) ** 2 / ((1.0 + alpha) * r.mass_per_length_kg_m)
+        ) ** 0.25
         window_m = 2.0 * math.log(1.0 / WINDOW_TOLERANCE) * ell
     dofs_per_m = n_dof / length if length > 0 else 0.0
     slot = _SLOT_BANDWIDTHS * _BANDWIDTH_PER_WIRE * (n_cw + 1)

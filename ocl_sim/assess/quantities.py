@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 
 from ocl_sim.model.characteristics import KMH_TO_M_S, wave_speed_m_s
+from ocl_sim.model.compile_rail import rail_sections
 from ocl_sim.spec.scenario import Scenario
 
 __all__ = [
@@ -66,16 +67,12 @@ def mean_force_corrected(sc: Scenario) -> list[bool]:
 def span_lengths_m(sc: Scenario) -> list[float]:
     """Length of every span of the line [m] (one value on a uniform line)."""
     cat = sc.catenary
-    if cat is None:  # a rigid rail: the nominal spans and those of listed supports
-        rail = sc.rigid_rail
-        out = []
-        for sec in rail.sections:
-            x = sec.supports_x_m
-            if x is not None:
-                out += [float(b - a) for a, b in zip(x, x[1:], strict=False)]
-            else:
-                out.append(float(sec.span_length_m or rail.span_length_m))
-        return out
+    if cat is None:  # a rigid rail: the spans between its supports, as the model places them
+        return [
+            float(b - a)
+            for sec in rail_sections(sc.rigid_rail)
+            for a, b in zip(sec.supports_x_m, sec.supports_x_m[1:], strict=False)
+        ]
     if cat.uniform is not None:
         return [float(cat.uniform.span_length_m)]
     return [float(s.length_m) for tl in cat.tension_lengths or [] for s in tl.spans]

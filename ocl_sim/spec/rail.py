@@ -143,6 +143,12 @@ class RigidRailSpec(StrictModel):
                     "rail ends' ramps inside the overlap"
                 )
         for s in self.sections:
+            if s.supports_x_m is None and s.end_m - s.start_m <= 2 * self.end_support_distance_m:
+                raise ValueError(
+                    f"section {s.name!r} is {s.end_m - s.start_m:g} m long, expected more than "
+                    f"twice end_support_distance_m ({self.end_support_distance_m:g} m) for its "
+                    "two end supports"
+                )
             if s.supports_x_m is None and s.span_length_m is None and self.span_length_m is None:
                 raise ValueError(
                     f"section {s.name!r} has no supports_x_m: give span_length_m "

@@ -114,3 +114,14 @@ def test_a_rail_section_by_spans_is_an_error(tmp_path):
     _, (err,) = errors(tmp_path, text(section="{kind: middle_spans, n_spans: 3}"))
     assert err["path"] == "analysis.section.kind"
     assert "kind: chainage" in err["msg"]
+
+
+def test_a_section_too_short_for_its_end_supports_is_an_error(tmp_path):
+    short = (
+        "    - {name: a, start_m: 0.0, end_m: 60.5}\n    - {name: b, start_m: 57.0, end_m: 140.0}\n"
+    )
+    body = text(short).replace(
+        "  span_length_m: 10\n", "  span_length_m: 10\n  end_support_distance_m: 42\n"
+    )
+    _, errs = errors(tmp_path, body)
+    assert any("expected more than twice end_support_distance_m" in e["msg"] for e in errs)
