@@ -118,3 +118,20 @@ def fit(
     from ocl_sim.run.pantograph_fit import fit_command
 
     raise typer.Exit(_exit_on_error(fit_command, measured, stages, output))
+
+
+@pantograph_app.command()
+def convert(
+    pantograph: Annotated[
+        str, typer.Argument(help="Lumped pantograph file or ocl:pantographs/NAME.")
+    ],
+    output: Annotated[
+        Path, typer.Option("--output", "-o", help="Transfer-function pantograph file to write.")
+    ] = Path("pantograph_tf.yaml"),
+) -> None:
+    """Write a linear lumped chain as its transfer function (6.2.4): the receptance at the head
+    by its poles (free modes), zeros (head held) and the head mass. The file runs wherever the
+    chain runs (ocl run, ocl pantograph check). Exit status 0, 2 bad input."""
+    from ocl_sim.run.pantograph_convert import convert_command
+
+    raise typer.Exit(_exit_on_error(convert_command, pantograph, output, echo=typer.echo))

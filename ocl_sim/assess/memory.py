@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 from ocl_sim.assess.quantities import contact_wave_speed_m_s, span_lengths_m, speed_m_s
 from ocl_sim.model.compile_rail import rail_properties, rail_sections
+from ocl_sim.model.pantograph import pantograph_dof_count
 from ocl_sim.post.filters import TAIL_S
 from ocl_sim.solve.banded import WINDOW_TOLERANCE
 from ocl_sim.spec.locations import Loc
@@ -249,7 +250,7 @@ def memory_estimate(sc: Scenario) -> MemoryEstimate:
     n_p = len(dist)
     n_q = n_p * n_cw
     n_z = sum(
-        len(sc.pantographs[p.pantograph].stages)
+        pantograph_dof_count(sc.pantographs[p.pantograph])
         for p in sc.operation.train
         if p.pantograph in sc.pantographs
     )

@@ -78,8 +78,10 @@ def scenario_facts(scenario: Scenario) -> dict[str, Any]:
         ``name``, ``catenary`` (the line's name), ``contact_wires``, ``messenger_wires``,
         ``stitch_wires``, ``speed_kmh``, ``contact_wave_speed_m_s`` (``√(T/m')`` of one
         contact wire), ``n_pantographs``, ``pantographs`` (sorted names of the models),
-        ``pantograph_stages`` (sorted set), ``contact_strips`` (independent strips per
-        pantograph), ``active_pantographs``, ``frequency_range_Hz``.
+        ``pantograph_stages`` (sorted set, of the lumped chains),
+        ``transfer_function_pantographs`` (whether a pantograph is a transfer function, 6.2.4),
+        ``contact_strips`` (independent strips per pantograph), ``active_pantographs``,
+        ``frequency_range_Hz``.
     """
     wires = scenario.catenary.wires
     panto = [scenario.pantographs[t.pantograph] for t in scenario.operation.train]
@@ -93,7 +95,8 @@ def scenario_facts(scenario: Scenario) -> dict[str, Any]:
         "contact_wave_speed_m_s": float(contact_wave_speed_m_s(scenario)),
         "n_pantographs": len(panto),
         "pantographs": sorted({p.name for p in panto}),
-        "pantograph_stages": sorted({len(p.stages) for p in panto}),
+        "pantograph_stages": sorted({len(p.stages) for p in panto if p.stages is not None}),
+        "transfer_function_pantographs": any(p.is_transfer_function for p in panto),
         "contact_strips": 1,
         "active_pantographs": False,
         "frequency_range_Hz": [0.0, float(scenario.analysis.filter.cutoff_Hz)],
@@ -140,6 +143,7 @@ def domain_from_facts(facts: dict[str, Any], validated_by: str) -> dict[str, Any
         "stitch_wires": int(facts["stitch_wires"]),
         "pantographs": list(facts.get("pantographs", [])),
         "pantograph_stages": list(facts["pantograph_stages"]),
+        "transfer_function_pantographs": bool(facts.get("transfer_function_pantographs", False)),
         "contact_strips": int(facts.get("contact_strips", 1)),
         "active_pantographs": bool(facts.get("active_pantographs", False)),
         "pantographs_per_train": pantographs_per_train(facts["n_pantographs"]),
@@ -173,6 +177,10 @@ def within_domain(facts: dict[str, Any], domain: dict[str, Any]) -> list[str]:
             f"pantograph configuration: {_stages(facts['pantograph_stages'])}, validated with "
             f"{_stages(domain['pantograph_stages'])} (10.3.2)"
         )
+    tf, tf_domain = (bool(x.get("transfer_function_pantographs", False)) for x in (facts, domain))
+    if tf != tf_domain:
+        what = {True: "a transfer function (6.2.4)", False: "lumped chains only"}
+        why.append(f"pantograph model: {what[tf]}, validated with {what[tf_domain]} (10.3.2)")
     if int(facts.get("contact_strips", 1)) != int(domain.get("contact_strips", 1)):
         why.append(
             f"{facts['contact_strips']} independent contact strips, validated with "
@@ -195,6 +203,8 @@ def within_domain(facts: dict[str, Any], domain: dict[str, Any]) -> list[str]:
 
 
 def _stages(stages: Sequence[int]) -> str:
+    if not stages:
+        return "no lumped chain"
     return " / ".join(f"{n}-stage" for n in stages) + " lumped chain"
 
 

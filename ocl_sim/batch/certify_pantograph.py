@@ -78,9 +78,12 @@ class UsedPantograph:
 def model_key(spec: PantographSpec) -> str:
     """Identity of a pantograph model: SHA-256 (16 hex digits) of its stages, head first,
     without their labels — what the apparent mass depends on (mass, stiffness, damping,
-    friction, bump stop of each stage)."""
-    stages = [s.model_dump(mode="json", exclude={"label"}) for s in spec.stages]
-    text = json.dumps(stages, sort_keys=True, separators=(",", ":"))
+    friction, bump stop of each stage), or of its transfer function (6.2.4)."""
+    if spec.transfer_function is not None:
+        data: object = {"transfer_function": spec.transfer_function.model_dump(mode="json")}
+    else:
+        data = [s.model_dump(mode="json", exclude={"label"}) for s in spec.stages]
+    text = json.dumps(data, sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 

@@ -39,6 +39,11 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy import linalg
 
+from ocl_sim.model.pantograph_tf import (
+    natural_frequencies_tf_Hz,
+    transfer_function_dof_count,
+    transfer_function_matrices,
+)
 from ocl_sim.spec.pantograph import PantographSpec
 
 __all__ = [
@@ -48,6 +53,7 @@ __all__ = [
     "mean_contact_force_N",
     "natural_frequencies_Hz",
     "pantograph_chain",
+    "pantograph_dof_count",
     "pantograph_matrices",
     "static_displacements_m",
     "uplift_force_for_mean",
@@ -109,7 +115,14 @@ def pantograph_chain(spec: PantographSpec) -> PantographChain:
     Returns
     -------
     PantographChain
+
+    Raises
+    ------
+    ValueError
+        For a transfer-function pantograph (6.2.4), which has no stages.
     """
+    if spec.stages is None:
+        raise ValueError(f"{spec.name!r} is a transfer function (6.2.4), not a lumped chain")
     stops = tuple(
         BumpStop(
             connection=i,
@@ -128,6 +141,14 @@ def pantograph_chain(spec: PantographSpec) -> PantographChain:
         friction_N=np.array([s.friction_N or 0.0 for s in spec.stages], dtype=float),
         bump_stops=stops,
     )
+
+
+def pantograph_dof_count(spec: PantographSpec) -> int:
+    """Degrees of freedom the solver gives the pantograph: its stages, or the head and one state
+    per zero of a transfer function (:mod:`ocl_sim.model.pantograph_tf`) [-]."""
+    if spec.transfer_function is not None:
+        return transfer_function_dof_count(spec.transfer_function)
+    return len(spec.stages)
 
 
 def connection_matrix(n_stages: int) -> NDArray[np.float64]:
@@ -163,8 +184,11 @@ def pantograph_matrices(
     M, C, K : ndarray, shape (n, n)
         ``M = diag(m)`` [kg], ``C = Bᵀ diag(c) B`` [N·s/m], ``K = Bᵀ diag(k) B`` [N/m]; DOF 0
         is the head, upwards positive. Friction and bump stops are not in them
-        (:mod:`ocl_sim.model.pantograph_laws`).
+        (:mod:`ocl_sim.model.pantograph_laws`). A transfer function (6.2.4): the matrices of
+        its realisation, :func:`~ocl_sim.model.pantograph_tf.transfer_function_matrices`.
     """
+    if spec.transfer_function is not None:
+        return transfer_function_matrices(spec.transfer_function)
     chain = pantograph_chain(spec)
     B = connection_matrix(chain.n_dof)
     M = np.diag(chain.mass_kg)
@@ -201,8 +225,13 @@ def uplift_force_for_mean(
     -------
     float
         ``F_u = F_m + g Σm + k_{n−1} · extension`` [N], such that the chain is in static
-        equilibrium with the contact force ``F_m``.
+        equilibrium with the contact force ``F_m``. A transfer function (6.2.4) has neither
+        masses nor a roof spring of its own: ``F_m`` (gravity and extension must be 0).
     """
+    if spec.transfer_function is not None:
+        if gravity_m_s2 != 0.0 or roof_spring_extension_m != 0.0:
+            raise ValueError("a transfer-function pantograph takes its weight in the static force")
+        return float(mean_contact_force_N)
     chain = pantograph_chain(spec)
     return float(
         mean_contact_force_N
@@ -320,7 +349,11 @@ def natural_frequencies_Hz(
     -------
     ndarray, shape (n,)
         ``ω/(2π)`` of ``K φ = ω² M φ``, ascending; a rigid-body mode (no roof spring) gives 0.
+        A transfer function (6.2.4): ``|p|/(2π)`` of its oscillatory poles
+        (:func:`~ocl_sim.model.pantograph_tf.natural_frequencies_tf_Hz`; damped).
     """
+    if spec.transfer_function is not None:
+        return natural_frequencies_tf_Hz(spec.transfer_function, contact_stiffness_N_m)
     M, _, K = pantograph_matrices(spec)
     if contact_stiffness_N_m is not None:
         if contact_stiffness_N_m < 0.0:

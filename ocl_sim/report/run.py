@@ -157,7 +157,9 @@ def _model_section(scenario, model, summary: Summary) -> dict[str, Any]:
                 "index": i + 1,
                 "key": tp.pantograph,
                 "name": spec.name,
-                "stages": len(spec.stages),
+                "stages": (
+                    len(spec.stages) if spec.stages is not None else "transfer function (6.2.4)"
+                ),
                 "distance_m": tp.distance_m,
                 "force": target,
                 "uplift_N": forces[i] if i < len(forces) else None,

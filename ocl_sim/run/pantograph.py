@@ -48,6 +48,7 @@ from ocl_sim.spec.locations import Mark, display_path
 from ocl_sim.spec.messages import validation_messages
 from ocl_sim.spec.pantograph import PantographSpec
 from ocl_sim.spec.rig_csv import RigCurve, read_rig_csv
+from ocl_sim.spec.transfer_function import root_count
 from ocl_sim.standards.pantograph_validation import pantograph_validation
 
 __all__ = [
@@ -115,7 +116,10 @@ def load_pantograph(path: str | Path) -> tuple[PantographSpec, tuple[Path, ...]]
 
 
 def is_linear(spec: PantographSpec) -> bool:
-    """No friction element and no bump stop: the apparent mass is the frequency response."""
+    """No friction element and no bump stop (a transfer function is linear): the apparent mass
+    is the frequency response."""
+    if spec.is_transfer_function:
+        return True
     chain = pantograph_chain(spec)
     return not chain.has_friction and not chain.bump_stops
 
@@ -175,7 +179,14 @@ def _pantograph_record(
         "file": display_path(files[0]) if files else "",
         "sha256": {display_path(p): _sha256(p) for p in files},
         "linear": is_linear(spec),
-        "stages": [s.model_dump(mode="json") for s in spec.stages],
+        "stages": (
+            None if spec.stages is None else [s.model_dump(mode="json") for s in spec.stages]
+        ),
+        "transfer_function": (
+            None
+            if spec.transfer_function is None
+            else spec.transfer_function.model_dump(mode="json")
+        ),
         "contact_stiffness_N_m": contact_stiffness_N_m,
         "natural_frequencies_free_Hz": natural_frequencies_Hz(spec).tolist(),
         "natural_frequencies_contact_Hz": natural_frequencies_Hz(
@@ -370,7 +381,10 @@ def show_command(
     result = show_pantograph(spec, files, contact_stiffness_N_m)
     p = result["pantograph"]
     kind = "linear" if p["linear"] else "with friction or bump stops"
-    echo(f"{spec.name}: {len(spec.stages)} stages, {kind}")
+    tf = spec.transfer_function
+    if tf is not None:
+        kind = f"{root_count(tf.poles)} poles, {root_count(tf.zeros)} zeros (6.2.4)"
+    echo(f"{spec.name}: " + (f"{len(spec.stages)} stages, " if tf is None else "") + kind)
     echo("natural frequencies [Hz]")
     echo("  free:  " + "  ".join(f"{x:.3f}" for x in p["natural_frequencies_free_Hz"]))
     echo(

@@ -275,8 +275,12 @@ def pantograph_inputs(
     out = []
     for tp, f, x0 in zip(scenario.operation.train, forces, plan.x0_m, strict=True):
         spec = scenario.pantographs[tp.pantograph]
-        chain = pantograph_chain(spec)
-        M, C, K = pantograph_matrices(spec)
+        M, C, K = pantograph_matrices(spec)  # a transfer function: its realisation (6.2.4)
+        stops, friction = (), None
+        if not spec.is_transfer_function:
+            chain = pantograph_chain(spec)
+            stops = chain.bump_stops
+            friction = chain.friction_N if chain.has_friction else None
         out.append(
             PantographInput(
                 tp.pantograph,
@@ -285,8 +289,8 @@ def pantograph_inputs(
                 K,
                 uplift_force_for_mean(spec, f),
                 x0,
-                bump_stops=chain.bump_stops,
-                friction_N=chain.friction_N if chain.has_friction else None,
+                bump_stops=stops,
+                friction_N=friction,
             )
         )
     return out

@@ -156,14 +156,22 @@ def postprocess(
                     "counts": st.histogram_counts.tolist(),
                 },
                 "n_samples": st.n_samples,
-                "mean_lowest_stage_mm": 1e3
-                * float(series.pantograph_displacement_m[p][-1][sel].mean()),
+                "mean_lowest_stage_mm": _mean_lowest_stage_mm(series, scenario, p, sel),
                 "max_contact_point_upward_mm": 1e3 * up.movement_m,
                 "max_contact_point_upward_x_m": up.x_m,
                 "spans": spans,
             }
         )
     return out
+
+
+def _mean_lowest_stage_mm(series: TimeSeries, scenario: Scenario, p: int, sel: np.ndarray) -> float:
+    """Mean offset of the chain's lowest mass in the section [mm]; NaN (absent) for a
+    transfer-function pantograph (6.2.4), whose states beyond the head are not masses."""
+    spec = scenario.pantographs[scenario.operation.train[p].pantograph]
+    if spec.is_transfer_function:
+        return float("nan")
+    return 1e3 * float(series.pantograph_displacement_m[p][-1][sel].mean())
 
 
 def _upward(series: TimeSeries, p: int, h: np.ndarray, sel: np.ndarray):
