@@ -164,7 +164,9 @@ class SweepPlan:
     def iter_cases(self) -> Iterator[tuple[Case | None, list[str]]]:
         """Each case in order: ``(case, [])``, or ``(None, problems)`` for an invalid one
         (``file:line:col: field.path: message (case …)`` lines)."""
-        section_of = {p: ("grid" if p in self.spec.grid else "zip") for p in self.fields}
+        section_of = {
+            p: s for s, entries in _sections(self.spec) for p in entries if p in self.fields
+        }
         for case_id, combo in zip(self.ids, self.combos, strict=True):
             # the resolved base holds JSON types only: marshal copies it exactly, and fast
             data = marshal.loads(marshal.dumps(self.base_data))
@@ -242,12 +244,37 @@ def _template_ids(doc: LoadedDocument, spec: SweepSpec, combos: list, locs: dict
     return ids
 
 
+def _sections(spec: SweepSpec) -> list[tuple[str, dict[str, list[Any]]]]:
+    """The fields that vary, by the part of the sweep file that sets them: ``grid``, the seeds
+    of ``monte_carlo`` (``first … first + n − 1``, one more axis of the product) and ``zip``."""
+    out = [("grid", spec.grid)]
+    mc = spec.monte_carlo
+    if mc is not None:
+        out.append(("monte_carlo", {mc.field: list(range(mc.first, mc.first + mc.n))}))
+    out.append(("zip", spec.zip_))
+    return out
+
+
+def _all_values(spec: SweepSpec) -> dict[str, list[Any]]:
+    """Field path → the values it takes, of every part (:func:`_sections`)."""
+    return {p: v for _, entries in _sections(spec) for p, v in entries.items()}
+
+
 def _check_plot_fields(doc: LoadedDocument, spec: SweepSpec, varied: tuple[str, ...]) -> None:
     """``sweep.plot_x``: a varied field of numbers; ``sweep.plot_panels``: other varied fields
     (each spelt as in the grid or zip)."""
-    values = spec.grid | spec.zip_
+    values = _all_values(spec)
     expected = f"expected one of {', '.join(varied) or 'none (nothing varies)'}"
     problems = []
+    if spec.samples is not None:
+        mark = f"{doc.mark(('sweep', 'samples'))}: sweep.samples"
+        if spec.samples not in varied:
+            problems.append(f"{mark}: {spec.samples} is not a varied field, {expected}")
+        elif spec.samples == spec.plot_x or spec.samples in spec.plot_panels:
+            problems.append(
+                f"{mark}: {spec.samples} is plot_x or a plot panel; random samples are shown as "
+                "distributions, expected another field there"
+            )
     if spec.plot_x is not None:
         mark = f"{doc.mark(('sweep', 'plot_x'))}: sweep.plot_x"
         if spec.plot_x not in varied:
@@ -297,7 +324,7 @@ def plan_sweep(path: str | Path) -> SweepPlan:
         ) from None
     base_data = resolved_dict(base.scenario)
 
-    sections = [("grid", spec.grid), ("zip", spec.zip_)]
+    sections = _sections(spec)
     problems = []
     locs: dict[str, Loc] = {}
     for section, entries in sections:
@@ -308,9 +335,11 @@ def plan_sweep(path: str | Path) -> SweepPlan:
                 why = "the case id names each case, expected another field"
             else:
                 why = _field_problem(base.scenario, base_data, loc)
+            at = ("sweep", section, "field" if section == "monte_carlo" else text)
             if why:
-                problems.append(f"{doc.mark(('sweep', section, text))}: sweep.{section}: {why}")
-    paths = [*spec.grid, *spec.zip_]
+                problems.append(f"{doc.mark(at)}: sweep.{section}: {why}")
+    grid = {p: v for s, entries in sections if s != "zip" for p, v in entries.items()}
+    paths = [*grid, *spec.zip_]
     for a in paths:
         for b in paths:
             if a != b and locs[b][: len(locs[a])] == locs[a]:
@@ -323,13 +352,13 @@ def plan_sweep(path: str | Path) -> SweepPlan:
 
     # axes of the product: one per grid field, one for all zip fields together
     axes: list[list[list[tuple[str, Any, int]]]] = [
-        [[(p, v, i)] for i, v in enumerate(values)] for p, values in spec.grid.items()
+        [[(p, v, i)] for i, v in enumerate(values)] for p, values in grid.items()
     ]
     if spec.zip_:
         n = len(next(iter(spec.zip_.values())))
         axes.append([[(p, vs[i], i) for p, vs in spec.zip_.items()] for i in range(n)])
     combos = [tuple(itertools.chain.from_iterable(c)) for c in itertools.product(*axes)]
-    varied = tuple(p for p in paths if len((spec.grid | spec.zip_)[p]) > 1)
+    varied = tuple(p for p in paths if len(_all_values(spec)[p]) > 1)
     _check_plot_fields(doc, spec, varied)
     if spec.case_id is None:
         ids = case_ids(combos, varied)

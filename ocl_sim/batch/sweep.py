@@ -165,6 +165,7 @@ def run_sweep(
         summaries,
         x_field=spec.plot_x,
         panels=spec.plot_panels,
+        samples=spec.sample_field,
     )
     write_text_atomic(root / "index.html", index)
     result = SweepResult(root, ordered, time.perf_counter() - t0)

@@ -17,6 +17,7 @@ from typing import Any
 
 from ocl_sim import __version__
 from ocl_sim.report.plots import figure_svg
+from ocl_sim.report.sweep_distributions import distributions, worst_samples
 from ocl_sim.report.sweep_plots import axis_label, combined_plots, metric_figure
 from ocl_sim.report.templating import environment
 from ocl_sim.results.contract import Summary
@@ -153,10 +154,13 @@ def render_index(
     summaries: dict[str, Summary] | None = None,
     x_field: str | None = None,
     panels: Sequence[str] = (),
+    samples: str | None = None,
 ) -> str:
     """``index.html``: the summary table (every column but ``error``; a row's ``_report`` links
     its case), the combined plot (:func:`ocl_sim.report.sweep_plots.combined_plots`),
-    :func:`metric_plots` and the advisories of the cases (:func:`case_advisories`).
+    :func:`metric_plots` and the advisories of the cases (:func:`case_advisories`); for random
+    samples, instead of the plots against the varied fields, the distributions of the metrics
+    and each check's worst sample (:mod:`ocl_sim.report.sweep_distributions`).
 
     Parameters
     ----------
@@ -173,11 +177,14 @@ def render_index(
     x_field, panels
         ``sweep.plot_x`` and ``sweep.plot_panels`` (:func:`metric_plots`); the combined plot
         is drawn against the same field.
+    samples
+        The field of the random samples (``SweepSpec.sample_field``), or None.
     """
     shown = [c for c in columns if c != "error"]
     summaries = summaries or {}
     x_field = x_field or x_field_of(rows, [f for f in varied if f not in panels])
     others = grouping_fields(rows, x_field, varied)
+    mc = samples is not None and samples in varied
     return (
         environment()
         .get_template("sweep_index.html")
@@ -198,8 +205,11 @@ def render_index(
                 }
                 for r in rows
             ],
-            plots=metric_plots(rows, columns, varied, metrics, x_field, panels),
-            combined=combined_plots(rows, x_field, summaries, others),
+            plots=[] if mc else metric_plots(rows, columns, varied, metrics, x_field, panels),
+            combined=[] if mc else combined_plots(rows, x_field, summaries, others),
+            samples=samples if mc else None,
+            distributions=distributions(rows, columns, varied, metrics, samples) if mc else [],
+            worst=worst_samples(rows, varied, samples, summaries) if mc else [],
             advisories=case_advisories(summaries),
             tool=f"ocl-sim {__version__}",
             date=dt.datetime.now(dt.UTC).strftime("%Y-%m-%d %H:%M UTC"),

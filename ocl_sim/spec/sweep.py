@@ -29,6 +29,7 @@ from ocl_sim.spec.base import StrictModel
 __all__ = [
     "METRICS",
     "FieldPath",
+    "MonteCarloSpec",
     "SweepFile",
     "SweepSpec",
     "parse_field_path",
@@ -166,6 +167,18 @@ CaseIdTemplate = Annotated[
 Values = Annotated[list[Any], Field(min_length=1), AfterValidator(_check_distinct)]
 
 
+class MonteCarloSpec(StrictModel):
+    """Random samples: one more axis of the product, the field ``field`` taking the seeds
+    ``first, first + 1, …, first + n − 1`` (docs/sweeps.md, "Monte Carlo")."""
+
+    n: Annotated[int, Field(ge=2, le=10_000)]
+    """Number of samples."""
+    field: FieldPath = "catenary.defects.seed"
+    """The seed's field path (default: the seed of the line's geometric defects)."""
+    first: Annotated[int, Field(ge=0)] = 1
+    """The first seed."""
+
+
 class SweepSpec(StrictModel):
     """A study: one base scenario and the values its fields take."""
 
@@ -199,6 +212,21 @@ class SweepSpec(StrictModel):
     plot_panels: Annotated[list[FieldPath], AfterValidator(_check_distinct)] = []
     """Varied fields that split each metric plot into panels, one per combination of their
     values; the other varied fields make the lines of a panel."""
+    monte_carlo: MonteCarloSpec | None = None
+    """Seeds as one more axis of the product; ``index.html`` then shows the distribution of
+    each metric over them."""
+    samples: FieldPath | None = None
+    """A varied field whose values are random samples (e.g. a grid over
+    ``catenary.defects.seed``): ``index.html`` shows the distribution of each metric over them,
+    per combination of the other varied fields, and the worst sample of each check. Default:
+    ``monte_carlo.field`` where ``monte_carlo`` is given."""
+
+    @property
+    def sample_field(self) -> str | None:
+        """The field of the random samples (``samples``, else ``monte_carlo.field``), or None."""
+        if self.samples is not None:
+            return self.samples
+        return None if self.monte_carlo is None else self.monte_carlo.field
 
     @field_validator("zip_")
     @classmethod
@@ -216,6 +244,16 @@ class SweepSpec(StrictModel):
         both = set(self.grid) & set(self.zip_)
         if both:
             raise ValueError(f"{sorted(both)[0]} is in both grid and zip, expected it in one")
+        mc = self.monte_carlo
+        if mc is not None and mc.field in set(self.grid) | set(self.zip_):
+            raise ValueError(
+                f"monte_carlo.field {mc.field} is also in grid or zip, expected it in one place"
+            )
+        if mc is not None and self.samples is not None and self.samples != mc.field:
+            raise ValueError(
+                f"samples is {self.samples}, monte_carlo.field {mc.field}: expected one field "
+                "of random samples (leave samples out with monte_carlo)"
+            )
         return self
 
 
