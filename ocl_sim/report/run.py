@@ -237,6 +237,7 @@ def report_context(
         "movement_rows": _movement_rows(summary),
         "contact_wire": summary.contact_wire,
         "span_tables": _span_tables(summary),
+        "section_tables": _section_tables(summary),
         "informative": [c for c in check_rows if c["informative"]],
         "informative_note": INFORMATIVE_NOTE,
         "acceptance_note": ACCEPTANCE_NOTE,
@@ -273,6 +274,16 @@ def _span_tables(summary: Summary) -> list[dict[str, Any]]:
         if p.spans:
             out.append({"index": p.index, "rows": [s.model_dump() for s in p.spans]})
     return out
+
+
+def _section_tables(summary: Summary) -> list[dict[str, Any]]:
+    """Per pantograph whose analysis section covers more than one section of the line: its
+    index and the statistics per section (``name``, ``x_start_m``, …)."""
+    return [
+        {"index": p.index, "rows": [s.model_dump() for s in p.sections]}
+        for p in summary.pantographs
+        if len(p.sections) > 1
+    ]
 
 
 def limits_text(c: Check) -> str:

@@ -65,6 +65,33 @@ class SpanStatistics(ContractModel):
     min_N: Number
 
 
+class SectionStatistics(ContractModel):
+    """Statistics of the filtered contact force while the contact point is on one section of
+    the line (a tension length, or a rail section) within the analysis section: the zones of
+    interest of ``003_…`` section 5 ("for each individual section"). A point in an overlap
+    belongs to both sections."""
+
+    name: str
+    """The section's name (``catenary.tension_lengths[].name``, or generated)."""
+    x_start_m: Finite
+    """Start of the stretch counted: the section's first support or the analysis section's
+    start, whichever is later [m]."""
+    x_end_m: Finite
+    """Its end: the section's last support or the analysis section's end [m]."""
+    n_samples: Count
+    mean_N: Number
+    std_N: Number
+    """Divisor n − 1 [N]."""
+    max_N: Number
+    min_N: Number
+    stat_max_N: Number
+    """F_m + 3σ [N]."""
+    stat_min_N: Number
+    """F_m − 3σ [N]."""
+    contact_loss_pct: Number
+    """Share of the stretch's samples with the filtered force ≤ 0 N (3.11, 9.1) [%]."""
+
+
 class PantographResult(ContractModel):
     """The clause-9 results of one pantograph over the analysis section: time-domain values of
     the force filtered by ``filter`` (9.1), band σ by FFT of the unfiltered force (11.4)."""
@@ -121,6 +148,9 @@ class PantographResult(ContractModel):
     """Chainage where it occurs [m]."""
     spans: list[SpanStatistics] = []
     """Statistics per span of the section (spans by support chainage; empty in older files)."""
+    sections: list[SectionStatistics] = []
+    """Statistics per section of the line (tension length, rail section) within the analysis
+    section, in the line's order (empty in older files)."""
 
 
 class ContactWireMovement(ContractModel):

@@ -160,6 +160,50 @@ def postprocess(
                 "max_contact_point_upward_mm": 1e3 * up.movement_m,
                 "max_contact_point_upward_x_m": up.x_m,
                 "spans": spans,
+                "sections": _section_statistics(model, section, series.contact_x_m[p], Ff, sel, dt),
+            }
+        )
+    return out
+
+
+#: Fewest samples in a section's stretch for its statistics (σ, percentiles of the histogram).
+MIN_SECTION_SAMPLES = 16
+
+
+def _section_statistics(
+    model: Model,
+    section: tuple[float, float],
+    x_m: np.ndarray,
+    force_N: np.ndarray,
+    sel: np.ndarray,
+    dt_s: float,
+) -> list[dict[str, Any]]:
+    """Statistics of the filtered force on each section of the line (tension length, rail
+    section) within the analysis section; sections with fewer than
+    :data:`MIN_SECTION_SAMPLES` samples there are left out."""
+    out = []
+    for tl in model.tension_lengths:
+        if tl.span_start_m.size == 0:
+            continue
+        a = max(float(tl.span_start_m[0]), section[0])
+        b = min(float(tl.span_start_m[-1] + tl.span_length_m[-1]), section[1])
+        inside = sel & (x_m >= a) & (x_m <= b)
+        if b <= a or inside.sum() < MIN_SECTION_SAMPLES:
+            continue
+        st = contact_force_statistics(force_N[inside], dt_s)
+        out.append(
+            {
+                "name": tl.name,
+                "x_start_m": a,
+                "x_end_m": b,
+                "n_samples": st.n_samples,
+                "mean_N": st.mean_N,
+                "std_N": st.std_N,
+                "max_N": st.max_N,
+                "min_N": st.min_N,
+                "stat_max_N": st.statistical_max_N,
+                "stat_min_N": st.statistical_min_N,
+                "contact_loss_pct": st.contact_loss_percent,
             }
         )
     return out

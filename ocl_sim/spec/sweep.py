@@ -151,6 +151,7 @@ _NOT_METRICS = frozenset(
         "mean_lowest_stage_mm",
         "max_contact_point_upward_x_m",
         "spans",
+        "sections",
     }
 )
 #: The per-pantograph numbers of ``summary.json`` that ``summary.csv`` lists as ``p<i>.<name>``:
