@@ -247,6 +247,7 @@ def pantograph_dict(index: int = 1, **values: Any) -> dict[str, Any]:
                 "min_N": 1.5,
             },
         ],
+        sections=[],
     )
     p.update(values)
     return p
