@@ -14,7 +14,10 @@ from ocl_sim.errors import OclError
 
 pantograph_app = typer.Typer(
     name="pantograph",
-    help="Pantograph models: check against a rig measurement (6.3), show their dynamics, fit a chain to a rig curve, convert a chain to its transfer function (6.2.4).",
+    help=(
+        "Pantograph models: check against a rig measurement (6.3), show their dynamics, fit a "
+        "chain to a rig curve, convert a chain to its transfer function (6.2.4)."
+    ),
     no_args_is_help=True,
 )
 

@@ -4,8 +4,9 @@
 lines of ``ocl run``, ``summary.json`` ``run.advisories`` and the report: v/c above 0.7
 (:func:`speed_advisories`), an estimated uplift above the system height
 (:func:`uplift_advisories`), droppers much softer than the wires they join
-(:func:`dropper_stiffness_advisories`). Each rule is derived below from the physics of the model
-or from the standard, none from a measured result. Units are in the names.
+(:func:`dropper_stiffness_advisories`), a contact wire steeper than the sourced guideline for
+the speed (:func:`ocl_sim.assess.gradients.gradient_advisories`). Each rule is derived below from
+the physics of the model or from the standard, none from a measured result. Units are in the names.
 """
 
 from __future__ import annotations
@@ -14,6 +15,8 @@ import math
 
 import numpy as np
 
+from ocl_sim.assess.gradients import gradient_advisories
+from ocl_sim.assess.lateral import lateral_advisories
 from ocl_sim.assess.quantities import (
     contact_wave_speed_m_s,
     span_lengths_m,
@@ -220,5 +223,12 @@ def dropper_stiffness_advisories(model) -> tuple[str, ...]:
 
 
 def plan_advisories(model, sc: Scenario) -> tuple[str, ...]:
-    """The plausibility advisories of a run: speed, uplift, droppers (in that order)."""
-    return speed_advisories(sc) + uplift_advisories(sc) + dropper_stiffness_advisories(model)
+    """The plausibility advisories of a run: speed, uplift, droppers, contact-wire gradients
+    (:func:`ocl_sim.assess.gradients.gradient_advisories`), in that order."""
+    return (
+        speed_advisories(sc)
+        + uplift_advisories(sc)
+        + dropper_stiffness_advisories(model)
+        + gradient_advisories(sc)
+        + lateral_advisories(sc)  # track curves, stagger (ocl_sim.assess.lateral)
+    )

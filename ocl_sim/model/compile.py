@@ -24,6 +24,7 @@ from ocl_sim.model.components import (
     WireProperties,
     round_wire_EI_Nm2,
 )
+from ocl_sim.model.defects import apply_defects
 from ocl_sim.model.geometry import (
     DropperRow,
     SupportLayout,
@@ -273,8 +274,11 @@ def compile_catenary(
         If the catenary cannot be meshed or assembled.
     """
     try:
+        layouts, defects = catenary_layouts(cat), None
+        if cat.defects is not None:  # before the form finding: lengths follow the heights
+            layouts, defects = apply_defects(layouts, cat.defects, cat.form_finding)
         model = build_model(
-            catenary_layouts(cat),
+            layouts,
             catenary_properties(cat),
             form_finding=cat.form_finding,
             max_element_length_m=max_element_length_m,
@@ -284,6 +288,8 @@ def compile_catenary(
         )
     except ValueError as exc:
         raise ModelError(f"catenary {cat.name!r}: {exc}") from exc
+    if defects is not None:
+        model = replace(model, defects=defects)
     if cat.dropper.length_reference == "surfaces" and model.form_finding == "dropper_lengths":
         model = _lengths_between_axes(model, cat)
     return model

@@ -33,6 +33,7 @@ from ocl_sim.model.arrays import (
     Wire,
 )
 from ocl_sim.model.components import registration_stiffness_N_m
+from ocl_sim.model.defects import Defects
 
 __all__ = ["FORM_FINDING_MODES", "GRAVITY_M_S2", "Model", "dropper_matrix", "dropper_stiffness"]
 
@@ -121,6 +122,10 @@ class Model:
         Stress-free shape of the wires (heights on ``w``, slopes on ``θ`` DOFs) for form
         finding ``"elastic_supports"`` (a rigid rail, :mod:`ocl_sim.model.rail`: the heights
         follow from the weights on the support springs); ``None`` otherwise.
+    defects
+        The geometric defects drawn and applied to the design geometry
+        (``catenary.defects``, :func:`~ocl_sim.model.defects.apply_defects`); ``None``: the
+        line as designed.
     """
 
     wires: tuple[Wire, ...]
@@ -143,6 +148,7 @@ class Model:
     max_element_length_m: float
     mass_lumping: str = "consistent"
     stress_free_w_m: FloatArray | None = None
+    defects: Defects | None = None
 
     def __post_init__(self) -> None:
         if self.form_finding not in FORM_FINDING_MODES:

@@ -22,8 +22,10 @@ import numpy as np
 from ocl_sim.assess.acceptance import ACCEPTANCE_NOTE
 from ocl_sim.assess.checks import shown_decimals
 from ocl_sim.model.summary import model_summary
+from ocl_sim.report.defects import defects_section
 from ocl_sim.report.figures import report_figures
 from ocl_sim.report.identity import now_utc, tool_identity
+from ocl_sim.report.lateral import lateral_section
 from ocl_sim.report.static import static_for_report
 from ocl_sim.report.templating import environment
 from ocl_sim.report.text import INFORMATIVE_NOTE, report_title
@@ -347,4 +349,6 @@ def render_run_report(
         rest=rest,
     )
     ctx["rerendered"] = rerendered
+    ctx["defects"] = defects_section(prep.equilibrium.model)  # catenary.defects
+    ctx["lateral"] = lateral_section(scenario)  # scenario.track, staggers
     return environment().get_template("report.html").render(**ctx)

@@ -36,9 +36,10 @@ MANIFEST_FORMAT = "ocl-sim run manifest"
 MANIFEST_FORMAT_VERSION = 1
 #: The files a report is made of: every one must be present and match the manifest.
 BOUND_FILES = ("scenario.resolved.yaml", "summary.json", "timeseries.h5")
-#: Every file the manifest lists: the bound files and ``report.txt`` (checked where present).
-#: ``report.html`` is not listed: ``ocl report`` replaces it; ``convergence.json`` is added later.
-MANIFEST_FILES = (*BOUND_FILES, "report.txt")
+#: Every file the manifest lists: the bound files, ``report.txt`` and ``defects.csv`` (checked
+#: where present; the latter only a line with ``catenary.defects`` has). ``report.html`` is not
+#: listed: ``ocl report`` replaces it; ``convergence.json`` is added later.
+MANIFEST_FILES = (*BOUND_FILES, "report.txt", "defects.csv")
 
 
 def sha256_bytes(data: bytes) -> str:

@@ -20,6 +20,7 @@ from ocl_sim.report.run import render_run_report
 from ocl_sim.report.text import report_text
 from ocl_sim.results.atomic import atomic_folder
 from ocl_sim.results.contract import Summary
+from ocl_sim.results.defects import DEFECTS_NAME, write_defects_csv
 from ocl_sim.results.manifest import write_manifest
 from ocl_sim.results.summary import write_summary
 from ocl_sim.results.timeseries import TimeSeries, write_timeseries
@@ -99,6 +100,9 @@ def run_scenario(loaded: LoadedScenario, output_dir: Path, progress: bool = True
         (work / "scenario.resolved.yaml").write_text(resolved_yaml(scenario), encoding="utf-8")
         write_summary(summary, work / "summary.json")
         write_timeseries(series, work / "timeseries.h5")
+        defects = prep.equilibrium.model.defects
+        if defects is not None:  # the drawn geometric defects (catenary.defects)
+            write_defects_csv(work / DEFECTS_NAME, defects.rows)
         (work / "report.txt").write_text(report_text(summary), encoding="utf-8")
         (work / "report.html").write_text(
             render_run_report(loaded, prep, summary, series), encoding="utf-8"

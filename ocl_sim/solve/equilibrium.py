@@ -305,8 +305,15 @@ def solve_equilibrium(model: Model) -> Equilibrium:
         return eq
     slack = eq.dropper_tension_N <= 0.0
     if model.form_finding == "design_heights" and np.any(slack):
+        hint = (
+            ""
+            if model.defects is None
+            else " (or reduce catenary.defects.cw_height_droppers_mm: "
+            "a wire in tension cannot follow independent height errors from dropper to dropper, "
+            "docs/realistic_lines.md)"
+        )
         raise RuntimeError(
             f"droppers at x = {model.droppers.x_m[slack]} m are in compression in the initial "
-            "equilibrium; check the design heights or dropper lengths"
+            f"equilibrium; check the design heights or dropper lengths{hint}"
         )
     return eq

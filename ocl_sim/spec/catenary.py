@@ -17,6 +17,8 @@ from ocl_sim.spec.base import (
     PositiveFloat,
     StrictModel,
 )
+from ocl_sim.spec.defects import DefectsSpec
+from ocl_sim.spec.layout import TensionLengthLayoutSpec
 
 
 class WireSpec(StrictModel):
@@ -212,85 +214,6 @@ class SpanSpec(StrictModel):
     label: str | None = None
 
 
-class RepeatedSpanSpec(StrictModel):
-    """``count`` identical spans of ``length_m``."""
-
-    length_m: PositiveFloat
-    count: Annotated[int, Field(ge=1, le=10_000)]
-
-
-class GradientZoneSpec(StrictModel):
-    """A contact-wire gradient over consecutive spans of a generated tension length.
-
-    Over spans ``first_span`` … ``last_span`` (counted from 1) the contact-wire height at the
-    supports changes linearly, ``permille`` ‰ of each span's length (positive: rising with
-    chainage); the system height stays ``encumbrance_m``. A simple form: no transition spans.
-    """
-
-    permille: FiniteFloat
-    first_span: Annotated[int, Field(ge=1)]
-    last_span: Annotated[int, Field(ge=1)]
-
-    @model_validator(mode="after")
-    def _ordered(self) -> "GradientZoneSpec":
-        if self.last_span < self.first_span:
-            raise ValueError(
-                f"last_span {self.last_span} is before first_span {self.first_span}, "
-                "expected last_span >= first_span"
-            )
-        return self
-
-
-class TensionLengthLayoutSpec(StrictModel):
-    """Compact description of one tension length; ``model/layout.py`` generates its supports.
-
-    Supports at ``start_x_m`` and after each span, contact wire at ``contact_wire_height_m``
-    (or following ``gradient``), messenger ``encumbrance_m`` above it, stagger alternating
-    ``+cw_stagger_m, −cw_stagger_m, …`` from the first support, and the dropper table
-    ``droppers`` in every span (docs/scenarios.md "Generated tension lengths").
-    """
-
-    spans: RepeatedSpanSpec | None = None
-    """Identical spans: ``{length_m, count}``."""
-    span_lengths_m: Annotated[list[PositiveFloat], Field(min_length=1)] | None = None
-    """Span lengths in chainage order [m] (instead of ``spans``)."""
-    start_x_m: FiniteFloat = 0.0
-    """Chainage of the first support [m]."""
-    contact_wire_height_m: FiniteFloat = 0.0
-    """Contact-wire height at the first support (and every support outside a gradient) [m]."""
-    gradient: GradientZoneSpec | None = None
-    encumbrance_m: PositiveFloat
-    """System height at the supports: messenger minus contact-wire height [m]."""
-    cw_stagger_m: NonNegativeFloat | None = None
-    """Contact-wire stagger, alternating ±value from support to support [m]."""
-    droppers: str | None = None
-    """Name of a table in ``catenary.dropper_tables`` used in every span; none: no droppers."""
-
-    @model_validator(mode="after")
-    def _one_span_form(self) -> "TensionLengthLayoutSpec":
-        if (self.spans is None) == (self.span_lengths_m is None):
-            raise ValueError("give exactly one of spans ({length_m, count}) and span_lengths_m")
-        n = self.n_spans
-        if self.gradient is not None and self.gradient.last_span > n:
-            raise ValueError(
-                f"gradient.last_span is {self.gradient.last_span} for {n} spans, "
-                f"expected at most {n}"
-            )
-        return self
-
-    @property
-    def n_spans(self) -> int:
-        """Number of spans as written."""
-        return self.spans.count if self.spans is not None else len(self.span_lengths_m)
-
-    @property
-    def span_list_m(self) -> list[float]:
-        """The span lengths as written, one entry a span [m]."""
-        if self.spans is not None:
-            return [self.spans.length_m] * self.spans.count
-        return list(self.span_lengths_m)
-
-
 class TensionLengthSpec(StrictModel):
     """A tension length: wires anchored at its first and last support.
 
@@ -354,6 +277,9 @@ class CatenarySpec(StrictModel):
     tension_lengths: list[TensionLengthSpec] | None = None
     dropper_tables: dict[str, DropperTableSpec] = {}
     """Named dropper tables referenced by ``tension_lengths[].spans[].droppers``."""
+    defects: DefectsSpec | None = None
+    """Seeded random deviations from the nominal geometry (``ocl_sim.spec.defects``); none by
+    default: the line as designed."""
 
     @model_validator(mode="after")
     def _one_layout(self) -> "CatenarySpec":

@@ -10,6 +10,7 @@ located messages, by :mod:`ocl_sim.assess.inputs` — the spec never computes.
 from collections.abc import Iterator
 
 from ocl_sim.spec.catenary import CatenarySpec, DropperTableSpec
+from ocl_sim.spec.defects import defects_problems
 from ocl_sim.spec.locations import Loc
 from ocl_sim.spec.scenario import Scenario
 
@@ -220,6 +221,7 @@ def scenario_problems(sc: Scenario) -> list[Problem]:
         hi = sc.rigid_rail.sections[-1].end_m
     else:
         problems = list(catenary_problems(cat))
+        problems += defects_problems(cat.defects, cat.form_finding, ("catenary", "defects"))
         if cat.uniform is None and not cat.tension_lengths:
             return problems  # no line: nothing below can be checked
         lo, hi = line_extent_m(cat)

@@ -11,6 +11,7 @@ from ocl_sim.spec.operation import OperationSpec
 from ocl_sim.spec.pantograph import PantographSpec
 from ocl_sim.spec.rail import RigidRailSpec
 from ocl_sim.spec.solver import SolverSpec
+from ocl_sim.spec.track import TrackSpec
 from ocl_sim.spec.validation import ValidationSpec
 
 #: Scenario names become folder names: letters, digits, ``_``, ``-``, ``.``.
@@ -32,6 +33,9 @@ class Scenario(StrictModel):
     solver: SolverSpec
     analysis: AnalysisSpec
     validation: ValidationSpec = ValidationSpec()
+    track: TrackSpec | None = None
+    """Track alignment and cant under the line, and the pantograph head's working width, for the
+    lateral contact-point check (``ocl_sim.spec.track``); none: a straight track, not checked."""
 
     @model_validator(mode="after")
     def _one_line(self) -> "Scenario":

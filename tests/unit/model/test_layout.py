@@ -11,7 +11,7 @@ from typer.testing import CliRunner
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.cli import app
 from ocl_sim.model.compile import compile_model
-from ocl_sim.model.layout import expand_layouts, layout_cw_heights_m
+from ocl_sim.model.layout import expand_layouts, layout_cw_heights_m, layout_heights_m
 from ocl_sim.spec.catenary import TensionLengthLayoutSpec
 from ocl_sim.spec.files import check_document, resolved_yaml
 from ocl_sim.spec.loader import load_document
@@ -164,3 +164,61 @@ def test_show_prints_the_generated_supports(tmp_path):
     assert "layout:" not in result.stdout
     assert "{x_m: 340.0, cw_height_m: 5.5, mw_height_m: 6.75, cw_stagger_m: 0.25}" in result.stdout
     assert result.stdout.count("{length_m: 40.0, droppers: d}") == 6
+
+
+def test_ends_out_of_running_raise_both_wires_at_their_supports():
+    layout = TensionLengthLayoutSpec(
+        spans={"length_m": 55.0, "count": 6},
+        contact_wire_height_m=4.7,
+        encumbrance_m=1.2,
+        lift_start_m=[0.5, 0.2],
+        lift_end_m=[0.2, 0.5],
+    )
+    heights = layout_heights_m(layout)
+    lift = [0.5, 0.2, 0.0, 0.0, 0.0, 0.2, 0.5]
+    assert [cw for cw, _ in heights] == pytest.approx([4.7 + d for d in lift], abs=1e-12)
+    assert [mw - cw for cw, mw in heights] == pytest.approx([1.2] * 7, abs=1e-12)
+
+
+def test_lifts_longer_than_the_tension_length_are_refused():
+    with pytest.raises(ValueError, match="expected at most 4 together"):
+        TensionLengthLayoutSpec(
+            spans={"length_m": 55.0, "count": 3},
+            encumbrance_m=1.2,
+            lift_start_m=[0.5, 0.2, 0.1],
+            lift_end_m=[0.2, 0.5],
+        )
+
+
+OVERLAP = """    - name: T
+      layout:
+        spans: {length_m: 40.0, count: 6}
+        start_x_m: 100.0
+        contact_wire_height_m: 5.5
+        encumbrance_m: 1.25
+        droppers: d
+        lift_end_m: [0.0, 0.5]
+    - name: U
+      layout:
+        spans: {length_m: 40.0, count: 6}
+        start_x_m: 220.0
+        contact_wire_height_m: 5.5
+        encumbrance_m: 1.25
+        droppers: d
+        lift_start_m: [0.5, 0.0]
+"""
+
+
+def test_an_overlap_of_two_generated_tension_lengths(tmp_path):
+    # T runs 100–340 m, U 220–460 m: three shared spans (supports 220, 260, 300, 340 m). U comes
+    # down from its anchor (220 m, +0.5 m) to the running height at 260 m; both wires run at
+    # 5.5 m over the middle span 260–300 m; T rises to its anchor (340 m, +0.5 m) after it.
+    sc = load_scenario(write(tmp_path, "ov.yaml", scenario_text(OVERLAP))).scenario
+    t, u = sc.catenary.tension_lengths
+    at = {s.x_m: s.cw_height_m for s in t.supports}
+    au = {s.x_m: s.cw_height_m for s in u.supports}
+    assert [at[x] for x in (220.0, 260.0, 300.0, 340.0)] == pytest.approx([5.5, 5.5, 5.5, 6.0])
+    assert [au[x] for x in (220.0, 260.0, 300.0, 340.0)] == pytest.approx([6.0, 5.5, 5.5, 5.5])
+    assert all(s.mw_height_m - s.cw_height_m == pytest.approx(1.25) for s in t.supports)
+    model = compile_model(sc)
+    assert [tl.name for tl in model.tension_lengths] == ["T", "U"]
