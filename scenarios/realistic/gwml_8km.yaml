@@ -1,0 +1,169 @@
+# yaml-language-server: $schema=../../schemas/scenario.schema.json
+# An 8-km line after the GWML study of source 003 (shared/seeds/003_3637278f5abeeea4.txt): seven
+# sections (tension lengths) of 55 m spans joined by overlaps, contact-wire gradient zones under
+# bridges in sections 4 and 7, the track's curves and cant, seeded geometric defects, and two HSX
+# pantographs 100 m apart at 225 km/h (the 100 % speed of its Table 5.2) — its scenario S6 as far
+# as our data go (docs/realistic_lines.md). Sourced: span length 55 m, 23 spans a section (25 in
+# section 7), 7975 m of line (section 4.1), contact-wire height 4.700 m and the gradient zone of
+# Table 4.3 in sections 4 and 7 at spans 4-20 (Tables 4.4, 4.5), the track of Table 4.1, the
+# stagger +-230 mm and contact-wire tension 16.5 kN of Table 4.2 (straight track), the defect
+# tolerances of Table 4.6, the HSX pantograph of Figure 3.1, its uplift and start position of
+# Table 5.2, pantographs 100 m apart (section 5).
+#
+# ASSUMPTIONS (what source 003 does not give; each to be measured, docs/realistic_lines.md):
+# - wires other than the contact-wire tension, droppers, steady arms and messenger supports of the
+#   Annex A AC simple line (Table A.1) and its 55 m dropper table (Table A.2): the GWML's own
+#   Series 1 data are not in our copy; one dropper stiffness, 200 kN/m (Table A.2: 197-269 kN/m);
+# - system height 1.35 m (the minimum dropper of 500 mm under the bridge, section 4.3);
+# - overlaps of three shared spans (6 x 1265 + 1375 - 7975 = 990 m = 6 x 3 spans): the anchor
+#   span of each section ends 0.5 m above the running height, both wires in running over the
+#   middle span; the bridge span 55 m (Table 4.3: 63 m; one dropper table a section);
+# - the stagger alternates +-230 mm also in the curves (Table 4.2 reduces it inside tighter
+#   curves): the lateral check then reports what that breaks;
+# - the curves' directions (Table 4.1's signs: the 2400 m curve left, the 4700 m curve right) and
+#   the head's working half-width 0.6 m (not in our sources);
+# - contact-wire height deviations of +-5 mm at the droppers (Table 4.6: +-15 mm), as the
+#   defects example explains (drawn independently, +-15 mm would make droppers push), +-15 mm at
+#   the supports, +-10 mm in the bridge areas (the gradient zones), stagger +-30 mm.
+name: gwml_8km
+description: Seven sections of 55 m spans with overlaps, gradient zones, curves and seeded defects (source 003, scenario S6), two HSX pantographs 100 m apart at 225 km/h.
+catenary:
+  include: ocl:catenaries/annexA_ac_simple   # Table A.1 wires and components
+  name: GWML-like 8 km line (7 sections)
+  description: Annex A AC simple wires and components with the GWML's 16.5 kN contact wire, seven sections of 55 m spans, overlaps, gradient zones.
+  uniform: null
+  wires:
+    contact: {tension_N: 16500}            # source 003 Table 4.2
+  dropper:
+    stiffness_tension_N_m: 200000            # ASSUMPTION, see above
+  steady_arm:
+    uplift_clearance_mm: 200                 # ASSUMPTION: as the examples (acceptance: 2 x uplift)
+  dropper_tables:
+    span55:
+      source: Table A.2 (positions and pre-sag of the AC simple 55 m span)
+      positions_m: [4.50, 10.25, 16.0, 21.75, 27.50, 33.25, 39.00, 44.75, 50.50]
+      presag_mm:   [0, 24, 41, 52, 55, 52, 41, 24, 0]
+  defects:
+    seed: 1
+    distribution: uniform                    # as the study (MATLAB rand(), section 4.4)
+    cw_height_supports_mm: 15                # Table 4.6, open route
+    cw_height_droppers_mm: 5                 # ASSUMPTION, see above
+    cw_stagger_mm: 30                        # Table 4.6
+    zones:                                   # Table 4.6: +-10 mm in bridge areas
+      - {label: bridge area section 4, from_m: 3465.0, to_m: 4400.0, cw_height_supports_mm: 10}
+      - {label: bridge area section 7, from_m: 6765.0, to_m: 7700.0, cw_height_supports_mm: 10}
+  tension_lengths:
+    - name: SC1
+      layout:
+        spans: {length_m: 55.0, count: 23}
+        start_x_m: 0.0
+        contact_wire_height_m: 4.700
+        encumbrance_m: 1.35
+        cw_stagger_m: 0.23
+        droppers: span55
+        lift_end_m: [0.5]
+    - name: SC2
+      layout:
+        spans: {length_m: 55.0, count: 23}
+        start_x_m: 1100.0
+        contact_wire_height_m: 4.700
+        encumbrance_m: 1.35
+        cw_stagger_m: 0.23
+        droppers: span55
+        lift_start_m: [0.5]        # ASSUMPTION: anchor end 0.5 m above running height
+        lift_end_m: [0.5]
+    - name: SC3
+      layout:
+        spans: {length_m: 55.0, count: 23}
+        start_x_m: 2200.0
+        contact_wire_height_m: 4.700
+        encumbrance_m: 1.35
+        cw_stagger_m: 0.23
+        droppers: span55
+        lift_start_m: [0.5]        # ASSUMPTION: anchor end 0.5 m above running height
+        lift_end_m: [0.5]
+    - name: SC4
+      layout:
+        spans: {length_m: 55.0, count: 23}
+        start_x_m: 3300.0
+        contact_wire_height_m: 4.700
+        encumbrance_m: 1.35
+        cw_stagger_m: 0.23
+        droppers: span55
+        lift_start_m: [0.5]        # ASSUMPTION: anchor end 0.5 m above running height
+        lift_end_m: [0.5]
+        gradient_zones:
+          - label: GZ down to the bridge (Table 4.3)
+            first_span: 4
+            span_gradients_permille: [-0.5, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -0.5]
+          - label: GZ up from the bridge (Table 4.3 mirrored)
+            first_span: 13
+            span_gradients_permille: [0.5, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.5]
+    - name: SC5
+      layout:
+        spans: {length_m: 55.0, count: 23}
+        start_x_m: 4400.0
+        contact_wire_height_m: 4.700
+        encumbrance_m: 1.35
+        cw_stagger_m: 0.23
+        droppers: span55
+        lift_start_m: [0.5]        # ASSUMPTION: anchor end 0.5 m above running height
+        lift_end_m: [0.5]
+    - name: SC6
+      layout:
+        spans: {length_m: 55.0, count: 23}
+        start_x_m: 5500.0
+        contact_wire_height_m: 4.700
+        encumbrance_m: 1.35
+        cw_stagger_m: 0.23
+        droppers: span55
+        lift_start_m: [0.5]        # ASSUMPTION: anchor end 0.5 m above running height
+        lift_end_m: [0.5]
+    - name: SC7
+      layout:
+        spans: {length_m: 55.0, count: 25}
+        start_x_m: 6600.0
+        contact_wire_height_m: 4.700
+        encumbrance_m: 1.35
+        cw_stagger_m: 0.23
+        droppers: span55
+        lift_start_m: [0.5]        # ASSUMPTION: anchor end 0.5 m above running height
+        gradient_zones:
+          - label: GZ down to the bridge (Table 4.3)
+            first_span: 4
+            span_gradients_permille: [-0.5, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -0.5]
+          - label: GZ up from the bridge (Table 4.3 mirrored)
+            first_span: 13
+            span_gradients_permille: [0.5, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.5]
+track:                                       # source 003 Table 4.1
+  start_x_m: 0.0
+  elements:
+    - {kind: straight, length_m: 1497.4}
+    - {kind: transition, length_m: 445.2}
+    - {kind: circular, length_m: 182.2, radius_m: 2400.0, direction: left, cant_mm: 150.0}
+    - {kind: transition, length_m: 445.2}
+    - {kind: straight, length_m: 150.7}
+    - {kind: transition, length_m: 227.3}
+    - {kind: circular, length_m: 2742.1, radius_m: 4700.0, direction: right, cant_mm: 127.32}
+    - {kind: transition, length_m: 227.3}
+    - {kind: straight, length_m: 2082.6}
+  head:
+    working_half_width_m: 0.6                # ASSUMPTION, see above
+    height_above_rail_m: 4.700
+pantographs:
+  HSX: {include: ocl:pantographs/gwml_hsx}   # source 003 Figure 3.1
+operation:
+  speed_kmh: 225                             # Table 5.2, 100 %
+  start_chainage_m: 218.25                   # Table 5.2: the trailing one at 118.25 m
+  train:
+    # Table 5.2: f_up = 119.1063 N; without a roof spring the mean contact force is the uplift
+    - {pantograph: HSX, distance_m: 0, force: {kind: mean, mean_contact_force_N: 119.1063}}
+    - {pantograph: HSX, distance_m: 100, force: {kind: mean, mean_contact_force_N: 119.1063}}
+solver: {include: ocl:solver/default}
+analysis:
+  # All seven sections: from the seventh support of section 1 (330 m; the trailing pantograph
+  # runs 212 m before it) to support 21 of section 7 (7700 m, the end of its gradient zone).
+  section: {kind: supports, start: {tension_length: SC1, support: 7}, end: {tension_length: SC7, support: 21}}
+  filter: {kind: butterworth, order: 6, cutoff_Hz: 20, zero_phase: true}
+validation:
+  dynamic: {kind: acceptance, system: AC}
