@@ -79,6 +79,7 @@ def _histogram_svg(metric: str, series: list[tuple[str, np.ndarray]]) -> str:
     for k, (label, v) in enumerate(series):
         ax.hist(v, bins=edges, histtype="step", linewidth=1.4, color=colour(k), label=label)
         ax.axvline(float(v.mean()), color=colour(k), linestyle="--", linewidth=0.9)
+    ax.ticklabel_format(axis="x", useOffset=False)
     ax.set_xlabel(axis_label(metric))
     ax.set_ylabel("samples")
     ax.grid(alpha=0.3)
