@@ -130,6 +130,22 @@ def _section_end_m(sc: Scenario, lo: float, hi: float) -> float:
     return hi
 
 
+def _section_start_m(sc: Scenario, lo: float, hi: float) -> float:
+    sec = sc.analysis.section
+    cat = sc.catenary
+    if sec.kind == "chainage":
+        return min(max(float(sec.start_m), lo), hi)
+    if sec.kind == "middle_spans":
+        if cat.uniform is None:
+            return lo
+        n, k = cat.uniform.n_spans, min(sec.n_spans, cat.uniform.n_spans)
+        return lo + ((n - k) // 2) * float(cat.uniform.span_length_m)
+    for tl in cat.tension_lengths or []:
+        if tl.name == sec.start.tension_length and 1 <= sec.start.support <= len(tl.supports):
+            return float(tl.supports[sec.start.support - 1].x_m)
+    return lo
+
+
 def _first_span_m(sc: Scenario, lo: float) -> float:
     cat = sc.catenary
     if cat is None:
@@ -193,12 +209,14 @@ def memory_estimate(sc: Scenario) -> MemoryEstimate:
     # -- DOFs ------------------------------------------------------------------------------
     nodes = 0.0
     n_arms = 0
+    n_drops = 0
     stitch_m = 0.0
     if cat is None:
         nodes, n_arms = _rail_nodes(sc, le)
     elif cat.uniform is not None:
         u = cat.uniform
         keys = (u.n_spans + 1) + u.n_spans * _droppers_of(u.droppers)
+        n_drops = u.n_spans * _droppers_of(u.droppers)
         nodes += (n_cw + 1) * (length / le + _NODES_PER_KEY * keys)
         n_arms = (u.n_spans - 1) * n_cw
         if u.stitch_length_m is not None and cat.wires.stitch is not None:
@@ -208,6 +226,7 @@ def memory_estimate(sc: Scenario) -> MemoryEstimate:
             extent = tl.supports[-1].x_m - tl.supports[0].x_m
             drops = sum(_droppers_of(cat.dropper_tables.get(s.droppers or "")) for s in tl.spans)
             keys = len(tl.supports) + drops
+            n_drops += drops
             nodes += (n_cw + 1) * (extent / le + _NODES_PER_KEY * keys)
             n_arms += max(len(tl.supports) - 2, 0) * n_cw
             stitch_m += sum(
@@ -255,8 +274,15 @@ def memory_estimate(sc: Scenario) -> MemoryEstimate:
         if p.pantograph in sc.pantographs
     )
     n_probe = len(sc.analysis.probes)
+    # the section's droppers (analysis.dropper_histories): elongation recorded, force, the
+    # previous pass's copy — 24 B each per step, their share of the line's droppers by length
+    n_drop_sec = 0.0
+    if cat is not None and sc.analysis.dropper_histories and length > 0:
+        start = _section_start_m(sc, lo, hi)
+        n_drop_sec = n_drops * max(end - start, 0.0) / length
     per_step = 16 + 64 * n_p + 113 * n_q + 16 * n_z + 24 * n_arms + 16 * n_probe
-    series = 8 * (5 * n_p + n_q + n_z + n_arms + n_probe)  # the previous pass's TimeSeries
+    per_step += 16 * n_drop_sec
+    series = 8 * (5 * n_p + n_q + n_z + n_arms + n_probe + n_drop_sec)  # the previous pass
     step_bytes = float(n_steps) * (per_step + series)
     total = BYTES_BASE + dof_bytes + column_bytes + step_bytes
     return MemoryEstimate(

@@ -126,6 +126,7 @@ def simulate_scenario(
             support_points=prep.supports,
             probes=prep.probes,
             section_m=prep.plan.section_m,
+            record_droppers=prep.scenario.analysis.dropper_histories,
             steady_arm_force_N=eq.steady_arm_force_N,
             progress=progress,
             keep_system=keep_system,

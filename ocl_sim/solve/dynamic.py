@@ -254,6 +254,7 @@ def simulate(
     support_points: Sequence[Point] = (),
     probes: Sequence[Point] = (),
     section_m: tuple[float, float] | None = None,
+    record_droppers: bool = True,
     steady_arm_force_N: NDArray[np.float64] | None = None,
     progress: Callable[[float], None] | None = None,
     keep_system: bool = False,
@@ -286,6 +287,8 @@ def simulate(
         The analysis section: the forces of its droppers (and steady arms, with
         ``steady_arm_force_N``) and the envelope of its contact-wire nodes are recorded
         (:class:`~ocl_sim.solve.recording.SectionRecord`); None: nothing of it.
+    record_droppers
+        Whether the section's dropper forces are recorded at every step (False: none).
     steady_arm_force_N
         Vertical force of every steady arm at rest [N] (``Equilibrium.steady_arm_force_N``),
         with ``support_points`` at the steady arms (``ocl_sim.run.geometry.support_points``).
@@ -360,7 +363,7 @@ def simulate(
         head_extra=extra,
     )
     state = StepState.start(const, u, F, active, slack, Fp_start)
-    rec = Recorder(line, track, pant.n, n_steps, support_points, probes, section_m)
+    rec = Recorder(line, track, pant.n, n_steps, support_points, probes, section_m, record_droppers)
     rec.record(0, u, F, state.z, slack.size)
 
     t_loop = _time.perf_counter()

@@ -77,12 +77,20 @@ class SectionRecord:
       rest and the step of the lowest (unfiltered: an envelope, not a history).
     """
 
-    def __init__(self, line: LineSystem, section_m: tuple[float, float] | None, n_steps: int):
+    def __init__(
+        self,
+        line: LineSystem,
+        section_m: tuple[float, float] | None,
+        n_steps: int,
+        record_droppers: bool = True,
+    ):
         model = line.model
         lo, hi = section_m if section_m is not None else (np.inf, -np.inf)
         self.section_m = (float(lo), float(hi))
         d = model.droppers
         self.droppers = np.flatnonzero((d.x_m >= lo - 1e-9) & (d.x_m <= hi + 1e-9))
+        if not record_droppers:
+            self.droppers = self.droppers[:0]
         self.d_up = line.dropper_upper[self.droppers]
         self.d_low = line.dropper_lower[self.droppers]
         self.elongation = np.zeros((self.droppers.size, n_steps + 1))
@@ -124,9 +132,10 @@ class Recorder:
         support_points: Sequence[Point],
         probes: Sequence[Point],
         section_m: tuple[float, float] | None = None,
+        record_droppers: bool = True,
     ) -> None:
         self.track = track
-        self.section = SectionRecord(line, section_m, n_steps)
+        self.section = SectionRecord(line, section_m, n_steps, record_droppers)
         self.support_points = list(support_points)
         self.probes = list(probes)
         sup_dofs, sup_N = _rows(line, self.support_points)

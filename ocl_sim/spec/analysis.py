@@ -92,4 +92,9 @@ class AnalysisSpec(StrictModel):
         BandSpec(low_Hz=0.0, high_Hz=20.0),
     ]
     """Bands of clause 9.2 by default (0–5, 5–20 and 0–20 Hz)."""
+    dropper_histories: bool = True
+    """Record the force of every dropper of the section at every step (``timeseries.h5``
+    ``droppers/force_N``: the loads of a fatigue check). ``false``: none are kept — on a long
+    section they are most of a run's memory, which then grows with the square of the line's
+    length (docs/realistic_lines.md "Overlaps and long lines")."""
     probes: list[ProbeSpec] = []

@@ -165,5 +165,8 @@ analysis:
   # runs 212 m before it) to support 21 of section 7 (7700 m, the end of its gradient zone).
   section: {kind: supports, start: {tension_length: SC1, support: 7}, end: {tension_length: SC7, support: 21}}
   filter: {kind: butterworth, order: 6, cutoff_Hz: 20, zero_phase: true}
+  # 1368 droppers x 121 558 steps: their force histories were 1.3 of the 6.1 GB the run took
+  # (docs/realistic_lines.md); the clause-9 results do not depend on them.
+  dropper_histories: false
 validation:
   dynamic: {kind: acceptance, system: AC}
