@@ -23,10 +23,9 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import time
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import as_completed
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -40,8 +39,7 @@ from ocl_sim.batch.certify_pantograph import (
     pantograph_step,
     used_pantographs,
 )
-from ocl_sim.batch.executors import default_jobs
-from ocl_sim.batch.workers import die_with_parent
+from ocl_sim.batch.executors import default_jobs, local_pool
 from ocl_sim.errors import OclError, ScenarioError
 from ocl_sim.paths import scenarios_dir
 from ocl_sim.report.certificate import (
@@ -296,10 +294,8 @@ def write_certificate(
     else:
         # heaviest first so that the pool ends together
         order = sorted(cases, key=lambda c: c.kind == "static")
-        # the workers end with this process, even when it is killed (ocl_sim.batch.workers)
-        with ProcessPoolExecutor(
-            max_workers=n, initializer=die_with_parent, initargs=(os.getpid(),)
-        ) as pool:
+        # spawned workers with one BLAS thread each, ending with this process (local_pool)
+        with local_pool(n) as pool:
             futures = [pool.submit(run_case, c, str(output_dir)) for c in order]
             for fut in as_completed(futures):
                 done(fut.result())

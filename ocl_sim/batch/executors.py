@@ -10,12 +10,13 @@ process writes them (atomically, like a run). See docs/sweeps.md.
 from __future__ import annotations
 
 import concurrent.futures as cf
+import contextlib
 import multiprocessing
 import os
 import sys
 import tempfile
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -38,6 +39,7 @@ __all__ = [
     "complete_result",
     "default_jobs",
     "execute",
+    "local_pool",
     "run_case",
 ]
 
@@ -139,29 +141,26 @@ def complete_result(folder: Path, key: str) -> bool:
 
 
 # -- executors --------------------------------------------------------------------------------
-def _local(cases: list[Case], out_dir: Path, jobs: int, done: Callable[[Outcome], None]) -> None:
-    if jobs <= 1 or len(cases) <= 1:
-        for case in cases:
-            done(run_case(case, str(out_dir)))
-        return
+@contextlib.contextmanager
+def local_pool(max_workers: int) -> Iterator[cf.ProcessPoolExecutor]:
+    """A pool of fresh worker processes with one BLAS thread each (:data:`_WORKER_ENV`).
+
+    Workers are spawned, not forked: a forked child inherits the parent's BLAS thread pool
+    (measured: two threads per worker of ``ocl certify -j 2`` on two cores, each case 3–4× slower
+    than alone), a spawned one reads the environment afresh. They end with this process, even
+    when it is killed (docs/sweeps.md). On an exception the pending cases are cancelled.
+    """
     saved = {k: os.environ.get(k) for k in _WORKER_ENV}
     for k, v in _WORKER_ENV.items():
         os.environ.setdefault(k, v)
-    # workers end with this process, even when it is killed (docs/sweeps.md)
     pool = cf.ProcessPoolExecutor(
-        max_workers=min(jobs, len(cases)),
+        max_workers=max_workers,
         mp_context=multiprocessing.get_context("spawn"),
         initializer=die_with_parent,
         initargs=(os.getpid(),),
     )
     try:
-        futures = {pool.submit(run_case, c, str(out_dir)): c for c in cases}
-        for fut in cf.as_completed(futures):
-            try:
-                outcome = fut.result()
-            except Exception as exc:  # noqa: BLE001 - a dead worker fails its case only
-                outcome = Outcome(futures[fut].id, "error", 3, None, f"worker died: {exc!r}")
-            done(outcome)
+        yield pool
     except BaseException:
         pool.shutdown(wait=False, cancel_futures=True)
         raise
@@ -172,6 +171,21 @@ def _local(cases: list[Case], out_dir: Path, jobs: int, done: Callable[[Outcome]
                 os.environ.pop(k, None)
             else:
                 os.environ[k] = v
+
+
+def _local(cases: list[Case], out_dir: Path, jobs: int, done: Callable[[Outcome], None]) -> None:
+    if jobs <= 1 or len(cases) <= 1:
+        for case in cases:
+            done(run_case(case, str(out_dir)))
+        return
+    with local_pool(min(jobs, len(cases))) as pool:
+        futures = {pool.submit(run_case, c, str(out_dir)): c for c in cases}
+        for fut in cf.as_completed(futures):
+            try:
+                outcome = fut.result()
+            except Exception as exc:  # noqa: BLE001 - a dead worker fails its case only
+                outcome = Outcome(futures[fut].id, "error", 3, None, f"worker died: {exc!r}")
+            done(outcome)
 
 
 def _dask(
