@@ -17,7 +17,7 @@ def test_a_full_column_cache_is_a_solver_error_with_advice(monkeypatch):
     monkeypatch.setattr(prepare, "simulate", full)
     monkeypatch.setattr(prepare, "pantograph_inputs", lambda *a, **k: [])
     prep = SimpleNamespace(
-        scenario=None,
+        scenario=SimpleNamespace(analysis=SimpleNamespace(dropper_histories=True)),
         equilibrium=SimpleNamespace(
             model=None, dropper_reference_tension_N=None, w_m=None, steady_arm_force_N=None
         ),
