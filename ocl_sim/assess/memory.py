@@ -114,36 +114,26 @@ def _rail_nodes(sc: Scenario, le: float) -> tuple[float, int]:
     return nodes, n_sup
 
 
-def _section_end_m(sc: Scenario, lo: float, hi: float) -> float:
+def _section_bounds_m(sc: Scenario, lo: float, hi: float) -> tuple[float, float]:
+    """Start and end chainage of the analysis section, within the line ``[lo, hi]`` [m]."""
     sec = sc.analysis.section
     cat = sc.catenary
     if sec.kind == "chainage":
-        return min(max(float(sec.end_m), lo), hi)
+        return min(max(float(sec.start_m), lo), hi), min(max(float(sec.end_m), lo), hi)
     if sec.kind == "middle_spans":
         if cat.uniform is None:
-            return hi
+            return lo, hi
         n, k = cat.uniform.n_spans, min(sec.n_spans, cat.uniform.n_spans)
-        return lo + ((n - k) // 2 + k) * float(cat.uniform.span_length_m)
-    for tl in cat.tension_lengths or []:
-        if tl.name == sec.end.tension_length and 1 <= sec.end.support <= len(tl.supports):
-            return float(tl.supports[sec.end.support - 1].x_m)
-    return hi
+        start = lo + ((n - k) // 2) * float(cat.uniform.span_length_m)
+        return start, start + k * float(cat.uniform.span_length_m)
 
+    def at(ref, default: float) -> float:
+        for tl in cat.tension_lengths or []:
+            if tl.name == ref.tension_length and 1 <= ref.support <= len(tl.supports):
+                return float(tl.supports[ref.support - 1].x_m)
+        return default
 
-def _section_start_m(sc: Scenario, lo: float, hi: float) -> float:
-    sec = sc.analysis.section
-    cat = sc.catenary
-    if sec.kind == "chainage":
-        return min(max(float(sec.start_m), lo), hi)
-    if sec.kind == "middle_spans":
-        if cat.uniform is None:
-            return lo
-        n, k = cat.uniform.n_spans, min(sec.n_spans, cat.uniform.n_spans)
-        return lo + ((n - k) // 2) * float(cat.uniform.span_length_m)
-    for tl in cat.tension_lengths or []:
-        if tl.name == sec.start.tension_length and 1 <= sec.start.support <= len(tl.supports):
-            return float(tl.supports[sec.start.support - 1].x_m)
-    return lo
+    return at(sec.start, lo), at(sec.end, hi)
 
 
 def _first_span_m(sc: Scenario, lo: float) -> float:
@@ -256,7 +246,7 @@ def memory_estimate(sc: Scenario) -> MemoryEstimate:
     # -- histories ---------------------------------------------------------------------------
     v = speed_m_s(sc)
     dist = [float(p.distance_m) for p in sc.operation.train]
-    end = _section_end_m(sc, lo, hi)
+    start, end = _section_bounds_m(sc, lo, hi)
     if sc.operation.start_chainage_m is not None:
         rear0 = float(sc.operation.start_chainage_m) - max(dist)
     else:
@@ -278,7 +268,6 @@ def memory_estimate(sc: Scenario) -> MemoryEstimate:
     # previous pass's copy — 24 B each per step, their share of the line's droppers by length
     n_drop_sec = 0.0
     if cat is not None and sc.analysis.dropper_histories and length > 0:
-        start = _section_start_m(sc, lo, hi)
         n_drop_sec = n_drops * max(end - start, 0.0) / length
     per_step = 16 + 64 * n_p + 113 * n_q + 16 * n_z + 24 * n_arms + 16 * n_probe
     per_step += 16 * n_drop_sec

@@ -11,7 +11,7 @@ linear chain has a transfer function: friction and bump stops are refused (exit 
 from __future__ import annotations
 
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import yaml
@@ -26,7 +26,26 @@ from ocl_sim.spec.loader import SCHEMA_COMMENT
 from ocl_sim.spec.pantograph import PantographSpec
 from ocl_sim.spec.transfer_function import RootSpec, root_count
 
-__all__ = ["convert_command", "transfer_function_yaml"]
+__all__ = ["convert_command", "pantograph_file_head", "transfer_function_yaml"]
+
+
+def pantograph_file_head(
+    name: str, source: str, out_path: Path, comments: Sequence[str]
+) -> list[str]:
+    """First lines of a written pantograph component file: the schema comment (relative to
+    ``out_path``), ``comments``, ``name`` and ``source`` quoted for YAML."""
+    schema = schemas_dir() / "pantograph.schema.json"
+    try:
+        schema_ref = os.path.relpath(schema, Path(out_path).resolve().parent)
+    except ValueError:  # another drive (Windows)
+        schema_ref = str(schema)
+    dump = {"default_style": '"', "width": 10_000, "allow_unicode": True}
+    return [
+        f"{SCHEMA_COMMENT}{schema_ref}",
+        *comments,
+        f"name: {yaml.safe_dump(name, **dump).strip()}",
+        f"source: {yaml.safe_dump(source, **dump).strip()}",
+    ]
 
 
 def _root(r: RootSpec) -> str:
@@ -38,18 +57,12 @@ def _root(r: RootSpec) -> str:
 def transfer_function_yaml(spec: PantographSpec, source: str, out_path: Path) -> str:
     """The component file of a transfer-function pantograph (all digits: ``repr`` of floats)."""
     tf = spec.transfer_function
-    schema = schemas_dir() / "pantograph.schema.json"
-    try:
-        schema_ref = os.path.relpath(schema, Path(out_path).resolve().parent)
-    except ValueError:  # another drive (Windows)
-        schema_ref = str(schema)
-    dump = {"default_style": '"', "width": 10_000, "allow_unicode": True}
-    lines = [
-        f"{SCHEMA_COMMENT}{schema_ref}",
+    head = [
         "# Receptance at the head, H(s) = (1/m_head) Π(s − z)/Π(s − p) (6.2.4), by",
         '# `ocl pantograph convert` (docs/pantograph.md, "Transfer-function pantographs").',
-        f"name: {yaml.safe_dump(spec.name, **dump).strip()}",
-        f"source: {yaml.safe_dump(source, **dump).strip()}",
+    ]
+    lines = [
+        *pantograph_file_head(spec.name, source, out_path, head),
         "transfer_function:",
         f"  head_mass_kg: {tf.head_mass_kg!r}",
         "  poles:",

@@ -17,23 +17,20 @@ drawn with the fixed seed :data:`SEED`; the smallest residual wins.
 
 from __future__ import annotations
 
-import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import yaml
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import least_squares
 
 from ocl_sim.assess.pantograph_accuracy import accuracy_Q_pct
 from ocl_sim.errors import ScenarioError
 from ocl_sim.model.pantograph import connection_matrix, pantograph_matrices
-from ocl_sim.paths import schemas_dir
 from ocl_sim.results.atomic import write_text_atomic
+from ocl_sim.run.pantograph_convert import pantograph_file_head
 from ocl_sim.solve.rig import apparent_mass_linear
-from ocl_sim.spec.loader import SCHEMA_COMMENT
 from ocl_sim.spec.pantograph import PantographSpec
 from ocl_sim.spec.rig_csv import read_rig_csv
 
@@ -328,20 +325,17 @@ def _number(x: float) -> str:
 
 def fitted_yaml(result: FitResult, name: str, source: str, out_path: Path) -> str:
     """The pantograph component file of a fit (the form of the shipped ``annexA_ac.yaml``)."""
-    schema = schemas_dir() / "pantograph.schema.json"
-    try:
-        schema_ref = os.path.relpath(schema, Path(out_path).resolve().parent)
-    except ValueError:  # another drive (Windows)
-        schema_ref = str(schema)
-    dump = {"default_style": '"', "width": 10_000, "allow_unicode": True}
-    lines = [
-        f"{SCHEMA_COMMENT}{schema_ref}",
-        '# Fitted by `ocl pantograph fit` (docs/pantograph.md, "Fitting a model to a rig curve").',
-        "# Stages head first; the last one joins the roof (Figure A.4).",
-        f"name: {yaml.safe_dump(name, **dump).strip()}",
-        f"source: {yaml.safe_dump(source, **dump).strip()}",
-        "stages:",
-    ]
+    lines = pantograph_file_head(
+        name,
+        source,
+        out_path,
+        [
+            '# Fitted by `ocl pantograph fit` (docs/pantograph.md, "Fitting a model to a rig '
+            'curve").',
+            "# Stages head first; the last one joins the roof (Figure A.4).",
+        ],
+    )
+    lines.append("stages:")
     for s in result.stages:
         values = ", ".join(f"{k}: {_number(s[k])}" for k in FIELDS)
         lines.append(f"  - {{label: {s['label']}, {values}}}")
