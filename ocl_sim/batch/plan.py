@@ -24,7 +24,7 @@ from pydantic import BaseModel, ValidationError
 from ocl_sim.assess.inputs import validate_document
 from ocl_sim.batch.cases import Case, case_ids, id_problem, template_ids
 from ocl_sim.errors import ScenarioError
-from ocl_sim.spec.files import LoadedScenario, resolved_dict
+from ocl_sim.spec.files import LoadedScenario, check_document, resolved_dict
 from ocl_sim.spec.loader import load_document
 from ocl_sim.spec.locations import LoadedDocument, Loc, display_path, format_loc
 from ocl_sim.spec.messages import validation_messages
@@ -92,10 +92,15 @@ def _set(data: dict, loc: Loc, value: Any) -> None:
     target[loc[-1]] = copy.deepcopy(value)
 
 
-def _load_base(path: Path) -> tuple[LoadedDocument, LoadedScenario]:
+def _load_base(path: Path) -> tuple[LoadedDocument, LoadedScenario, Scenario]:
+    """The base's document, the base validated in full, and the base as written: layouts not
+    yet expanded into supports and spans, so that a sweep may vary a layout's fields (each
+    case's layouts are expanded when the case is validated)."""
     doc = load_document(path)
     scenario = validate_document(doc)
-    return doc, LoadedScenario(scenario=scenario, path=path.resolve(), files=tuple(doc.files))
+    as_written = check_document(doc)
+    loaded = LoadedScenario(scenario=scenario, path=path.resolve(), files=tuple(doc.files))
+    return doc, loaded, as_written
 
 
 def load_sweep(path: str | Path) -> Sweep:
@@ -317,12 +322,12 @@ def plan_sweep(path: str | Path) -> SweepPlan:
             "scenario file (relative to the sweep file)"
         )
     try:
-        base_doc, base = _load_base(base_path)
+        base_doc, base, base_written = _load_base(base_path)
     except ScenarioError as exc:
         raise ScenarioError(
             [f"{base_mark}: sweep.base: the base scenario is invalid:", *exc.messages]
         ) from None
-    base_data = resolved_dict(base.scenario)
+    base_data = resolved_dict(base_written)
 
     sections = _sections(spec)
     problems = []
@@ -334,7 +339,7 @@ def plan_sweep(path: str | Path) -> SweepPlan:
             if loc == ("name",):
                 why = "the case id names each case, expected another field"
             else:
-                why = _field_problem(base.scenario, base_data, loc)
+                why = _field_problem(base_written, base_data, loc)
             at = ("sweep", section, "field" if section == "monte_carlo" else text)
             if why:
                 problems.append(f"{doc.mark(at)}: sweep.{section}: {why}")

@@ -16,6 +16,7 @@ from ocl_sim.spec.pantograph import PantographSpec
 from ocl_sim.spec.scenario import Scenario
 from ocl_sim.spec.solver import SolverSpec
 from ocl_sim.spec.sweep import SweepFile
+from ocl_sim.spec.track import TrackSpec
 
 #: Root model of each kind of file, keyed by the stem of its schema file.
 KINDS: dict[str, type[BaseModel]] = {
@@ -24,6 +25,7 @@ KINDS: dict[str, type[BaseModel]] = {
     "pantograph": PantographSpec,
     "solver": SolverSpec,
     "sweep": SweepFile,
+    "track": TrackSpec,
 }
 
 _SCHEMA_RE = re.compile(r"\$schema=\S*?([A-Za-z_]+)\.schema\.json")

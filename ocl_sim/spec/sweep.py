@@ -166,6 +166,9 @@ CaseIdTemplate = Annotated[
 ]
 #: The values one field takes (at least one, all distinct).
 Values = Annotated[list[Any], Field(min_length=1), AfterValidator(_check_distinct)]
+#: The values of one zip field (at least one); a value may repeat where another field of the
+#: group tells the rows apart (a track shared by several lines).
+ZipValues = Annotated[list[Any], Field(min_length=1)]
 
 
 class MonteCarloSpec(StrictModel):
@@ -190,9 +193,9 @@ class SweepSpec(StrictModel):
     """The base scenario file, relative to the sweep file."""
     grid: dict[FieldPath, Values] = {}
     """Field path → values; the cases are the Cartesian product of the lists."""
-    zip_: Annotated[dict[FieldPath, Values], Field(alias="zip")] = {}
+    zip_: Annotated[dict[FieldPath, ZipValues], Field(alias="zip")] = {}
     """Field path → values; lists of equal length that vary together (one more axis of the
-    product)."""
+    product). A list may repeat a value; the rows (the i-th value of every list) must differ."""
     plots: Annotated[list[Annotated[str, AfterValidator(_check_metric)]], Field(min_length=1)] = [
         "std_N",
         "mean_N",
@@ -238,6 +241,15 @@ class SweepSpec(StrictModel):
                 + ", ".join(f"{k}: {len(v)}" for k, v in value.items())
                 + "; expected lists of one length that vary together"
             )
+        seen: dict[str, int] = {}
+        for i, row in enumerate(zip(*value.values(), strict=True)):
+            key = json.dumps(row, sort_keys=True)
+            if key in seen:
+                raise ValueError(
+                    f"values {seen[key] + 1} and {i + 1} are the same in every list "
+                    f"({', '.join(value)}), expected rows that differ in at least one field"
+                )
+            seen[key] = i
         return value
 
     @model_validator(mode="after")

@@ -165,6 +165,50 @@ def test_cross_field_problem_names_the_grid_entries_of_the_case(tmp_path):
     assert f"study.yaml:{line_of(path, '[0, 200]')}" in text
 
 
+def test_a_zip_list_may_repeat_a_value_where_another_list_tells_the_rows_apart(tmp_path):
+    # the GWML study: one track shared by three lines (scenarios/realistic/gwml_study)
+    path = _write(
+        tmp_path,
+        "sweep:\n  name: s\n  base: BASE\n"
+        "  zip:\n    operation.train[1].distance_m: [150, 200, 250]\n"
+        "    solver.time_step_s: [0.001, 0.0005, 0.0005]\n",
+    )
+    sweep = load_sweep(path)
+    pairs = [
+        (c.scenario.operation.train[1].distance_m, c.scenario.solver.time_step_s)
+        for c in sweep.cases
+    ]
+    assert pairs == [(150, 0.001), (200, 0.0005), (250, 0.0005)]
+    assert len({c.id for c in sweep.cases}) == 3
+
+
+def test_a_sweep_varies_the_fields_of_a_layout_and_each_case_expands_its_own(tmp_path):
+    # the base as written keeps its layout; each case's layout is expanded on validation
+    base = SCENARIOS / "examples" / "simple_60m_250kmh.yaml"
+    path = tmp_path / "study.yaml"
+    path.write_text(
+        HEADER + f"sweep:\n  name: s\n  base: {os.path.relpath(base, tmp_path)}\n"
+        "  grid:\n    catenary.tension_lengths[0].layout.spans.count: [24, 25]\n",
+        encoding="utf-8",
+    )
+    sweep = load_sweep(path)
+    spans = [len(c.scenario.catenary.tension_lengths[0].spans) for c in sweep.cases]
+    assert spans == [24, 25]
+    assert all(c.scenario.catenary.tension_lengths[0].layout is None for c in sweep.cases)
+
+
+def test_zip_rows_that_are_the_same_in_every_list_are_a_located_error(tmp_path):
+    path = _write(
+        tmp_path,
+        "sweep:\n  name: s\n  base: BASE\n"
+        "  zip:\n    operation.train[1].distance_m: [150, 200, 150]\n"
+        "    solver.time_step_s: [0.001, 0.0005, 0.001]\n",
+    )
+    (m,) = _errors(path)
+    assert int(m["line"]) == line_of(path, "zip:")
+    assert "values 1 and 3 are the same in every list" in m["msg"]
+
+
 @pytest.mark.parametrize(
     ("body", "needle", "msg"),
     [
