@@ -51,16 +51,19 @@ def grouping_fields(
     """The varied fields besides ``x_field`` that make separate lines on a plot against it.
 
     A field that takes one value for each value of ``x_field`` (one ``zip``-ped with it, e.g.
-    the mean force set for each speed) moves along the line with x and makes no line of its own.
+    the mean force set for each speed) moves along the line with x and makes no line of its own;
+    so does a field set by the line fields before it (``zip``-ped with one of them: the GWML
+    study's line and track, named by its ``description``).
     """
-    out = []
+    out: list[str] = []
     for f in varied:
         if f == x_field:
             continue
         seen: dict[str, set[str]] = {}
         for r in rows:
-            seen.setdefault(json.dumps(r.get(x_field)), set()).add(json.dumps(r.get(f)))
-        if x_field is None or any(len(v) > 1 for v in seen.values()):
+            key = json.dumps([r.get(x_field), *(r.get(g) for g in out)])
+            seen.setdefault(key, set()).add(json.dumps(r.get(f)))
+        if (x_field is None and not out) or any(len(v) > 1 for v in seen.values()):
             out.append(f)
     return out
 

@@ -8,6 +8,7 @@ limit that depends on the speed is drawn case by case.
 
 from __future__ import annotations
 
+import json
 import math
 import re
 from collections.abc import Sequence
@@ -193,7 +194,7 @@ def combined_plots(
         x = _value(r.get(x_field))
         if s is None or x is None or r["status"] != "ok":
             continue
-        group = tuple(f"{f.split('.')[-1]}={r.get(f)}" for f in others)
+        group = tuple(f"{f.split('.')[-1]}={brief(r.get(f))}" for f in others)
         for p in s.pantographs:
             groups.setdefault((p.index, group), []).append(
                 {
@@ -235,8 +236,16 @@ def _marker(j: int, n: int) -> dict[str, str]:
     return {"marker": _MARKERS[j % len(_MARKERS)], "ls": ls}
 
 
+def brief(value: Any, width: int = 40) -> str:
+    """A varied field's value for a title or legend: at most ``width`` characters (a whole
+    line or track given as a mapping would not fit a plot; the table shows it in full)."""
+    structured = isinstance(value, (dict, list))
+    text = json.dumps(value, separators=(",", ":")) if structured else f"{value}"
+    return text if len(text) <= width else text[: width - 1] + "…"
+
+
 def _line_label(dims: Sequence[str], key: Sequence[str]) -> str:
-    return ", ".join(f"{d}={v}" for d, v in zip(dims, key, strict=True))
+    return ", ".join(f"{d}={brief(v)}" for d, v in zip(dims, key, strict=True))
 
 
 def metric_figure(

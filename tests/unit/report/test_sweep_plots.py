@@ -116,3 +116,19 @@ def test_a_field_zipped_with_x_makes_no_line_of_its_own():
     assert grouping_fields(zipped, speed, [speed, force]) == []
     grid = [{speed: v, force: f} for v in (200, 250) for f in (105, 125)]
     assert grouping_fields(grid, speed, [speed, force]) == [force]
+
+
+def test_a_field_zipped_with_a_line_field_makes_no_line_of_its_own():
+    # the GWML study: the line and its track vary with the description, the speed by grid
+    from ocl_sim.report.sweep_index import grouping_fields
+
+    speed, name, line, track = "operation.speed_kmh", "description", "catenary", "track"
+    rows = [
+        {speed: v, name: n, line: {"tl": n}, track: {"t": t}}
+        for v in (225, 247.5)
+        for n, t in (("S2", 1), ("S4", 2), ("S5", 2))
+    ]
+    assert grouping_fields(rows, speed, [speed, name, line, track]) == [name]
+    # a field that is not set by the earlier ones still makes lines of its own
+    rows = [{**r, "k": k} for r in rows for k in (1, 2)]
+    assert grouping_fields(rows, speed, [speed, name, line, track, "k"]) == [name, "k"]
