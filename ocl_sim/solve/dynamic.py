@@ -65,6 +65,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
+from threadpoolctl import threadpool_limits
 
 from ocl_sim.errors import SolverError
 from ocl_sim.model.model import Model
@@ -217,6 +218,21 @@ def _factorise(A) -> BandedCholesky:
 
 
 def _time_loop(
+    c: StepConstants,
+    s: StepState,
+    rec: Recorder,
+    t: NDArray[np.float64],
+    progress: Callable[[float], None] | None,
+    monitor: Callable[..., None] | None,
+) -> None:
+    # One BLAS thread for the loop: its vectors (tens of thousands of entries) and banded
+    # back-substitutions are too small to share between threads, and on a machine with other
+    # work the threads' waiting made each step 6x slower (docs/benchmarks.md, issue 19).
+    with threadpool_limits(limits=1, user_api="blas"):
+        _steps(c, s, rec, t, progress, monitor)
+
+
+def _steps(
     c: StepConstants,
     s: StepState,
     rec: Recorder,
