@@ -8,6 +8,7 @@ contact loss, contact-point range and uplift at the supports. The numerics live 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -82,7 +83,7 @@ def postprocess(
     sup_in = _section_mask(series.support_x_m, section)
     names = [n for n, keep in zip(series.support_names, sup_in, strict=True) if keep]
     sup_x = series.support_x_m[sup_in]
-    sup_w = lowpass(series.support_displacement_m[sup_in]) if sup_in.any() else None
+    sup_w = _filtered_rows(series.support_displacement_m, sup_in, lowpass)
     uplift = None
     if sup_w is not None:
         passage = passage_times_s(
@@ -242,3 +243,23 @@ def contact_wire_movement(series: TimeSeries) -> dict[str, Any] | None:
         "time_s": float(series.envelope_min_time_s[low.index]),
         "wire": series.envelope_wire[low.index],
     }
+
+
+#: Supports filtered at a time: the filter's work arrays stay a few rows of histories (a
+#: whole-line section of 8 km has 168 supports of 120 000 steps each, 160 MB a copy).
+_FILTER_ROWS = 16
+
+
+def _filtered_rows(
+    histories: np.ndarray, keep: np.ndarray, lowpass: Callable[[np.ndarray], np.ndarray]
+) -> np.ndarray | None:
+    """``lowpass(histories[keep])`` (``None`` when nothing is kept), filtered a few rows at a
+    time into one output array: the filter treats each row alone, so the result is the same
+    to the bit (``tests/unit/run/test_filtered_rows.py``) at a fraction of the memory."""
+    rows = np.flatnonzero(keep)
+    if rows.size == 0:
+        return None
+    out = np.empty((rows.size, histories.shape[1]))
+    for j in range(0, rows.size, _FILTER_ROWS):
+        out[j : j + _FILTER_ROWS] = lowpass(histories[rows[j : j + _FILTER_ROWS]])
+    return out

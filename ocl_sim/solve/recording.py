@@ -151,7 +151,9 @@ class Recorder:
         self.F = np.zeros((n_steps + 1, n_q))
         self.z = np.zeros((n_steps + 1, n_z))
         self.wire = np.full((n_steps + 1, n_q), np.nan)
-        self.sup = np.zeros((n_steps + 1, sup_dofs.shape[0]))
+        # support by step (the layout of TimeSeries.support_displacement_m): the histories of
+        # a whole-line section grow as length x duration, so they are kept once, not copied
+        self.sup = np.zeros((sup_dofs.shape[0], n_steps + 1))
         self.prb = np.zeros((n_steps + 1, self.prb_dofs.shape[0]))
         self.n_slack = np.zeros(n_steps + 1, dtype=np.intp)
 
@@ -164,9 +166,9 @@ class Recorder:
             "qk,qk->q", track.shape[i], ue[track.dofs[i]]
         )
         if self.sup_nodal:
-            self.sup[i] = ue[self.sup_idx]
+            self.sup[:, i] = ue[self.sup_idx]
         elif self.sup_dofs.size:
-            self.sup[i] = np.einsum("sk,sk->s", self.sup_N, ue[self.sup_dofs])
+            self.sup[:, i] = np.einsum("sk,sk->s", self.sup_N, ue[self.sup_dofs])
         if self.prb_dofs.size:
             self.prb[i] = np.einsum("sk,sk->s", self.prb_N, ue[self.prb_dofs])
         self.n_slack[i] = n_slack
@@ -232,7 +234,7 @@ class Recorder:
             ),
             support_names=tuple(s[0] for s in sp_),
             support_x_m=np.array([s[2] for s in sp_], dtype=float),
-            support_displacement_m=self.sup.T.copy(),
+            support_displacement_m=self.sup,
             probe_names=tuple(s[0] for s in pr),
             probe_x_m=np.array([s[2] for s in pr], dtype=float),
             probe_displacement_m=self.prb.T.copy(),
@@ -269,11 +271,12 @@ class Recorder:
         if V0 is not None and arms:
             lo, hi = sec.section_m
             keep = np.flatnonzero((sa.x_m >= lo - 1e-9) & (sa.x_m <= hi + 1e-9))
-            w = self.sup.T[keep]
+            force = self.sup[keep]  # V0 − k·w, in place: one array the size of the histories
+            force *= -sa.stiffness_N_m[keep, None]
+            force += np.asarray(V0, dtype=float)[keep, None]
             out |= {
                 "steady_arm_names": tuple(self.support_points[k][0] for k in keep),
                 "steady_arm_x_m": sa.x_m[keep].astype(float),
-                "steady_arm_force_N": np.asarray(V0, dtype=float)[keep, None]
-                - sa.stiffness_N_m[keep, None] * w,
+                "steady_arm_force_N": force,
             }
         return out
