@@ -23,15 +23,20 @@ from ocl_sim.spec.scenario import Scenario
 __all__ = ["load_scenario", "validate_document", "validate_file"]
 
 
-def validate_document(doc: LoadedDocument) -> Scenario:
+def validate_document(doc: LoadedDocument, checked: Scenario | None = None) -> Scenario:
     """Validate loaded YAML data as a scenario: schema, consistency, then plausibility.
+
+    ``checked``: the document already through :func:`~ocl_sim.spec.files.check_document` (its
+    layouts not yet expanded), which is then not checked again.
 
     Raises
     ------
     ScenarioError
         With one ``file:line:col: field.path: message`` line per problem.
     """
-    scenario = expand_layouts(check_document(doc))  # generated tension lengths written out
+    if checked is None:
+        checked = check_document(doc)
+    scenario = expand_layouts(checked)  # generated tension lengths written out
     problems = plausibility_problems(scenario)
     if problems:
         raise ScenarioError(rule_lines(doc, problems))

@@ -97,8 +97,8 @@ def _load_base(path: Path) -> tuple[LoadedDocument, LoadedScenario, Scenario]:
     yet expanded into supports and spans, so that a sweep may vary a layout's fields (each
     case's layouts are expanded when the case is validated)."""
     doc = load_document(path)
-    scenario = validate_document(doc)
     as_written = check_document(doc)
+    scenario = validate_document(doc, as_written)
     loaded = LoadedScenario(scenario=scenario, path=path.resolve(), files=tuple(doc.files))
     return doc, loaded, as_written
 

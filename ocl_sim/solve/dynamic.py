@@ -225,21 +225,6 @@ def _time_loop(
     progress: Callable[[float], None] | None,
     monitor: Callable[..., None] | None,
 ) -> None:
-    # One BLAS thread for the loop: its vectors (tens of thousands of entries) and banded
-    # back-substitutions are too small to share between threads, and on a machine with other
-    # work the threads' waiting made each step 6x slower (docs/benchmarks.md, issue 19).
-    with threadpool_limits(limits=1, user_api="blas"):
-        _steps(c, s, rec, t, progress, monitor)
-
-
-def _steps(
-    c: StepConstants,
-    s: StepState,
-    rec: Recorder,
-    t: NDArray[np.float64],
-    progress: Callable[[float], None] | None,
-    monitor: Callable[..., None] | None,
-) -> None:
     n_steps = t.size - 1
     report_every = max(1, n_steps // 100)
     for i in range(1, n_steps + 1):
@@ -383,7 +368,11 @@ def simulate(
     rec.record(0, u, F, state.z, slack.size)
 
     t_loop = _time.perf_counter()
-    _time_loop(const, state, rec, t, progress, monitor)
+    # One BLAS thread for the loop: its vectors (tens of thousands of entries) and banded
+    # back-substitutions are too small to share between threads, and on a machine with other
+    # work the threads' waiting made each step 6x slower (docs/benchmarks.md, issue 19).
+    with threadpool_limits(limits=1, user_api="blas"):
+        _time_loop(const, state, rec, t, progress, monitor)
     loop_s = _time.perf_counter() - t_loop
     return Simulation(
         series=rec.series(model, pantographs, pant, H0, t, xs, R, steady_arm_force_N),
