@@ -183,6 +183,27 @@ validation:
 """
 
 
+def run_short_variants(tmp_path: Path, analysis_lines: dict[str, str]) -> Path:
+    """Run ``ocl run`` on copies of :func:`short_scenario_text` (dynamic checks only), one per
+    name, each with its line added under ``analysis:``; return the output folder (the runs
+    must finish with exit status 0 or 1)."""
+    from typer.testing import CliRunner
+
+    from ocl_sim.cli import app
+
+    paths = []
+    for name, line in analysis_lines.items():
+        text = short_scenario_text(name, static=False)
+        if line:
+            text = text.replace("analysis:\n", f"analysis:\n  {line}\n")
+        paths.append(tmp_path / f"{name}.yaml")
+        paths[-1].write_text(text, encoding="utf-8")
+    out = tmp_path / "out"
+    result = CliRunner().invoke(app, ["run", *map(str, paths), "-o", str(out)])
+    assert result.exit_code in (0, 1), result.output
+    return out
+
+
 # -- located error lines ----------------------------------------------------------------------
 #: One line of a :class:`~ocl_sim.errors.ScenarioError`: ``file:line:col: field.path: message``.
 ERROR_LINE = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<col>\d+): (?P<path>\S+): (?P<msg>.+)$")

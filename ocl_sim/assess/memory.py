@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from ocl_sim.assess.quantities import contact_wave_speed_m_s, span_lengths_m, speed_m_s
 from ocl_sim.model.compile_rail import rail_properties, rail_sections
 from ocl_sim.model.pantograph import pantograph_dof_count
-from ocl_sim.post.filters import TAIL_S
+from ocl_sim.post.filters import TAIL_S, settling_steps
 from ocl_sim.solve.banded import WINDOW_TOLERANCE
 from ocl_sim.spec.locations import Loc
 from ocl_sim.spec.rules import Problem, line_extent_m
@@ -180,9 +180,12 @@ def memory_estimate(sc: Scenario) -> MemoryEstimate:
     * **Histories** (one passage): per step the contact track of each pantograph × contact wire
       (73 B), the recorded and copied forces, heights and stages, and each steady arm's
       displacement (recorded, copied and filtered: 24 B measured); twice over while the
-      mean-force correction keeps the previous pass. Steps: the rearmost pantograph runs from the
-      middle of the first span (or the given start) to the end of the analysis section, plus
-      0.25 s (:func:`ocl_sim.run.plan.plan_run`).
+      mean-force correction keeps the previous pass. The steady arms' and the section's
+      droppers' histories are kept only over their window (``analysis.history_window_m``:
+      ``2D`` plus the train's length at the speed, plus the filter's settling each side;
+      :func:`ocl_sim.solve.history.history_windows`), at most every step. Steps: the
+      rearmost pantograph runs from the middle of the first span (or the given start) to the
+      end of the analysis section, plus 0.25 s (:func:`ocl_sim.run.plan.plan_run`).
 
     The estimate is meant as a lower bound (about 1.2–1.5× below peak resident memory in the
     measurements of ``docs/benchmarks.md``): a run refused by it would not have fitted.
@@ -269,10 +272,11 @@ def memory_estimate(sc: Scenario) -> MemoryEstimate:
     n_drop_sec = 0.0
     if cat is not None and sc.analysis.dropper_histories and length > 0:
         n_drop_sec = n_drops * max(end - start, 0.0) / length
-    per_step = 16 + 64 * n_p + 113 * n_q + 16 * n_z + 24 * n_arms + 16 * n_probe
-    per_step += 16 * n_drop_sec
-    series = 8 * (5 * n_p + n_q + n_z + n_arms + n_probe + n_drop_sec)  # the previous pass
-    step_bytes = float(n_steps) * (per_step + series)
+    per_step = 16 + 64 * n_p + 113 * n_q + 16 * n_z + 16 * n_probe
+    series = 8 * (5 * n_p + n_q + n_z + n_probe)  # the previous pass
+    n_cols = _history_steps(sc, v, dist, float(s.time_step_s), n_steps)
+    windowed = n_cols * ((24 + 8) * n_arms + (16 + 8) * n_drop_sec)
+    step_bytes = float(n_steps) * (per_step + series) + windowed
     total = BYTES_BASE + dof_bytes + column_bytes + step_bytes
     return MemoryEstimate(
         line_length_m=length,
@@ -284,6 +288,20 @@ def memory_estimate(sc: Scenario) -> MemoryEstimate:
         step_bytes=step_bytes,
         total_bytes=float(total),
     )
+
+
+def _history_steps(sc: Scenario, v: float, dist: list[float], dt: float, n_steps: int) -> int:
+    """Steps kept of each support's and dropper's history (``solve.history.history_windows``)."""
+    D = sc.analysis.history_window_m
+    if D is None or v <= 0.0:
+        return n_steps
+    flt = sc.analysis.filter
+    try:
+        margin = settling_steps(flt.order, flt.cutoff_Hz, dt, zero_phase=flt.zero_phase)
+    except ValueError:  # a cut-off above the Nyquist frequency: refused by its own check
+        margin = 0
+    spread = max(dist) - min(dist) if dist else 0.0
+    return min(n_steps, int(math.ceil((2.0 * float(D) + spread) / v / dt)) + 2 * margin)
 
 
 @functools.lru_cache(maxsize=1)

@@ -34,12 +34,14 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import signal
 
 __all__ = [
+    "EDGE_TOLERANCE",
     "TAIL_S",
     "butterworth_gain",
     "butterworth_lowpass",
     "butterworth_sos",
     "design_cutoff_Hz",
     "filter_info",
+    "settling_steps",
 ]
 
 #: Simulated time after the rearmost pantograph leaves the analysis section [s], so that the end
@@ -47,6 +49,11 @@ __all__ = [
 #: outside the section. The run's duration adds it (:func:`ocl_sim.run.plan.plan_run`), and so
 #: does the memory estimate's step count (:func:`ocl_sim.assess.memory.memory_estimate`).
 TAIL_S = 0.25
+
+#: Relative size of the edge transient accepted where a history is kept over a window of the
+#: record (:func:`settling_steps`, ``analysis.history_window_m``) [-]: 1e-12 of the signal,
+#: below the rounding of every value written.
+EDGE_TOLERANCE = 1e-12
 
 
 def _check(order: int, cutoff_Hz: float, dt_s: float) -> None:
@@ -168,6 +175,48 @@ def butterworth_lowpass(
     zi = signal.sosfilt_zi(sos).reshape(sos.shape[0], *batch, 2) * moved[None, ..., :1]
     y, _ = signal.sosfilt(sos, moved, axis=-1, zi=zi)
     return np.moveaxis(y, -1, axis)
+
+
+def settling_steps(
+    order: int,
+    cutoff_Hz: float,
+    dt_s: float,
+    *,
+    zero_phase: bool = True,
+    tolerance: float = EDGE_TOLERANCE,
+) -> int:
+    """Samples after which a start or an end of the record no longer changes the filtered
+    signal, relative to the signal's amplitude, by more than ``tolerance``.
+
+    A record cut at some sample starts the recursion of :func:`butterworth_lowpass` from an
+    assumed state (the odd extension of :func:`scipy.signal.sosfiltfilt`, or the steady state
+    of the first sample); the difference from the filter run over the longer record is a free
+    response of the filter, which decays as ``r^k`` after ``k`` samples, ``r`` the largest
+    modulus of the digital filter's poles. This returns ``ceil(ln(tolerance) / ln(r))``: the
+    samples to keep on each side of the part of a history whose filtered values are used
+    (``analysis.history_window_m``, docs/postprocessing.md).
+
+    Parameters
+    ----------
+    order, cutoff_Hz, zero_phase
+        As in :func:`butterworth_lowpass`.
+    dt_s
+        Sampling interval [s].
+    tolerance
+        Relative size of the edge transient that is accepted [-], ``0 < tolerance < 1``.
+
+    Returns
+    -------
+    int
+        Number of samples, ≥ 1.
+    """
+    if not 0.0 < tolerance < 1.0:
+        raise ValueError(f"tolerance must lie between 0 and 1, got {tolerance!r}")
+    _check(order, cutoff_Hz, dt_s)
+    fd = design_cutoff_Hz(order, cutoff_Hz, zero_phase=zero_phase, dt_s=dt_s)
+    _z, poles, _k = signal.butter(int(order), fd, btype="lowpass", output="zpk", fs=1.0 / dt_s)
+    r = float(np.max(np.abs(poles)))
+    return max(1, int(np.ceil(np.log(tolerance) / np.log(r))))
 
 
 def butterworth_gain(

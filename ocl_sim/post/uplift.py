@@ -20,7 +20,10 @@ displacement over the window ``[a_kj, b_kj]`` around the time ``t_kj`` at which 
   <ocl_sim.model.kinematics.SpeedProfile.time_at_distance_s>`);
 - the first and the last pantograph get a symmetric window: the same half-gap on the free side;
 - a lone pantograph gets the whole record, or ``±half_window_s`` when given (which also
-  overrides the midpoint rule for all pantographs).
+  overrides the midpoint rule for all pantographs);
+- ``limit_s`` (``analysis.history_window_m`` over the speed) bounds every window to
+  ``t_kj ± limit_s``: the part of a support's history that the run keeps (a history may hold
+  only a window of the record, ``first_step``).
 
 Displacements are upwards positive and relative to the static position (9.3: uplift).
 """
@@ -92,6 +95,7 @@ def attribution_windows_s(
     passage_time_s: ArrayLike,
     *,
     half_window_s: float | None = None,
+    limit_s: float | None = None,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Time windows attributing support uplift to each pantograph (see the module notes).
 
@@ -102,13 +106,22 @@ def attribution_windows_s(
         (leading first, so ``t_kj`` increases with ``k``).
     half_window_s
         Fixed half-width of every window [s]; default: the midpoint rule.
+    limit_s
+        Largest half-width of every window [s] (each window is cut to ``t_kj ± limit_s``);
+        ``None``: no limit.
 
     Returns
     -------
     start_s, end_s : ndarray, shape (n_p, n_s)
-        Window limits [s]; ``∓inf`` for a lone pantograph without ``half_window_s``.
+        Window limits [s]; ``∓inf`` for a lone pantograph without ``half_window_s`` or
+        ``limit_s``.
     """
     t = np.atleast_2d(np.asarray(passage_time_s, dtype=float))
+    if limit_s is not None:
+        if not limit_s > 0.0:
+            raise ValueError(f"limit_s must be positive, got {limit_s!r}")
+        start, end = attribution_windows_s(t, half_window_s=half_window_s)
+        return np.maximum(start, t - limit_s), np.minimum(end, t + limit_s)
     if half_window_s is not None:
         if not half_window_s > 0.0:
             raise ValueError(f"half_window_s must be positive, got {half_window_s!r}")
@@ -142,6 +155,8 @@ def max_uplift_at_supports(
     passage_time_s: ArrayLike,
     *,
     half_window_s: float | None = None,
+    limit_s: float | None = None,
+    first_step: ArrayLike | None = None,
 ) -> SupportUplift:
     """Maximum uplift of the contact wire at each support for each pantograph (9.3, 10.2).
 
@@ -151,11 +166,17 @@ def max_uplift_at_supports(
         Sample times [s], shape ``(n_t,)``, increasing.
     uplift_m
         Vertical displacement of the contact wire at each support relative to its static
-        position [m], upwards positive, shape ``(n_s, n_t)``.
+        position [m], upwards positive, shape ``(n_s, n_t)``, or ``(n_s, n_c)`` with
+        ``first_step``.
     passage_time_s
         Passage times [s], shape ``(n_p, n_s)`` (:func:`passage_times_s`).
-    half_window_s
+    half_window_s, limit_s
         See :func:`attribution_windows_s`.
+    first_step
+        Row ``j`` of ``uplift_m`` holds the samples ``first_step[j] … first_step[j] + n_c − 1``
+        of ``time_s`` (a history kept over a window, ``TimeSeries.support_first_step``);
+        ``None``: every row the whole record. A window reaching outside a row sees only the
+        row's samples.
 
     Returns
     -------
@@ -164,23 +185,29 @@ def max_uplift_at_supports(
     t = np.asarray(time_s, dtype=float)
     w = np.atleast_2d(np.asarray(uplift_m, dtype=float))
     passage = np.atleast_2d(np.asarray(passage_time_s, dtype=float))
-    if t.ndim != 1 or w.shape[1] != t.size:
+    first = np.zeros(w.shape[0], dtype=np.intp) if first_step is None else np.asarray(first_step)
+    if t.ndim != 1 or first.shape != (w.shape[0],):
+        raise ValueError(f"first_step must have shape ({w.shape[0]},), got {first.shape}")
+    if first_step is None and w.shape[1] != t.size:
         raise ValueError(f"uplift_m must have shape (n_s, {t.size}), got {w.shape}")
+    if np.any(first < 0) or np.any(first + w.shape[1] > t.size):
+        raise ValueError(f"rows of {w.shape[1]} samples from first_step must lie in the record")
     if passage.shape[1] != w.shape[0]:
         raise ValueError(
             f"passage_time_s has {passage.shape[1]} supports, uplift_m has {w.shape[0]}"
         )
     if np.any(np.diff(t) <= 0.0):
         raise ValueError("time_s must increase strictly")
-    start, end = attribution_windows_s(passage, half_window_s=half_window_s)
-    first = np.searchsorted(t, start, side="left")
-    stop = np.searchsorted(t, end, side="right")
+    start, end = attribution_windows_s(passage, half_window_s=half_window_s, limit_s=limit_s)
+    n_c = w.shape[1]
+    lo = np.clip(np.searchsorted(t, start, side="left") - first[None, :], 0, n_c)
+    hi = np.clip(np.searchsorted(t, end, side="right") - first[None, :], 0, n_c)
     peak = np.full(start.shape, np.nan)
     when = np.full(start.shape, np.nan)
     for k, j in np.ndindex(*start.shape):
-        if stop[k, j] > first[k, j]:
-            i = first[k, j] + int(np.argmax(w[j, first[k, j] : stop[k, j]]))
-            peak[k, j], when[k, j] = w[j, i], t[i]
+        if hi[k, j] > lo[k, j]:
+            i = lo[k, j] + int(np.argmax(w[j, lo[k, j] : hi[k, j]]))
+            peak[k, j], when[k, j] = w[j, i], t[first[j] + i]
     return SupportUplift(
         max_uplift_m=peak, time_of_max_s=when, window_start_s=start, window_end_s=end
     )

@@ -18,10 +18,14 @@ from numpy.typing import NDArray
 
 __all__ = ["TIMESERIES_FORMAT_VERSION", "TimeSeries", "read_timeseries", "write_timeseries"]
 
-#: Version of the ``timeseries.h5`` layout (attribute ``format_version`` of the root).
-TIMESERIES_FORMAT_VERSION = 1
+#: Version of the ``timeseries.h5`` layout (attribute ``format_version`` of the root). 2: the
+#: supports', droppers' and steady arms' histories may each hold a window of the record, with
+#: its ``first_step``; version-1 files (whole records) are read as well.
+TIMESERIES_FORMAT_VERSION = 2
+_READABLE_VERSIONS = (1, 2)
 
 FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.intp]
 
 
 @dataclass(eq=False)
@@ -56,7 +60,12 @@ class TimeSeries:
         Per pantograph, displacement of every mass from its static working position [m],
         ``(n_stages, n_t)``, head first.
     support_names, support_x_m, support_displacement_m
-        Contact-wire displacement at every support [m], ``(n_s, n_t)``.
+        Contact-wire displacement at every support [m], ``(n_s, n_c)``: row ``j`` holds the
+        samples ``support_first_step[j] … support_first_step[j] + n_c − 1`` of ``time_s``
+        (``analysis.history_window_m``; ``n_c = n_t`` and first steps 0 for the whole
+        record).
+    support_first_step
+        First sample of each support's row, ``(n_s,)``; None: all 0 (:meth:`first_step`).
     probe_names, probe_x_m, probe_displacement_m
         Contact-wire displacement at the probes of ``analysis.probes`` [m], ``(n_r, n_t)``.
     contact_point_rest_height_m
@@ -64,12 +73,13 @@ class TimeSeries:
         contact point [m], ``(n_p, n_t)``: the upward movement of 9.4 is measured from it.
     dropper_names, dropper_x_m, dropper_force_N
         Axial force of each dropper of the analysis section [N], tension positive, ``(n_d,
-        n_t)``; names ``<tension length>/<span>/<dropper>`` (1-based, ``/cw2`` for the second
-        contact wire).
+        n_c)`` over the window of ``dropper_first_step`` (as the supports'); names
+        ``<tension length>/<span>/<dropper>`` (1-based, ``/cw2`` for the second contact wire).
     steady_arm_names, steady_arm_x_m, steady_arm_force_N
         Vertical force of each steady arm of the section on its contact wire [N], upwards
-        positive, ``(n_a, n_t)``: the force at rest minus the registration stiffness times the
-        wire's displacement at the arm.
+        positive, ``(n_a, n_c)`` over the window of ``steady_arm_first_step`` (its support's):
+        the force at rest minus the registration stiffness times the wire's displacement at
+        the arm.
     envelope_x_m, envelope_wire, envelope_min_m, envelope_max_m, envelope_min_time_s
         Per node of the contact wires in the section: chainage [m], wire name, lowest and
         highest displacement from rest during the run [m] (unfiltered) and the time of the
@@ -94,12 +104,15 @@ class TimeSeries:
     probe_x_m: FloatArray
     probe_displacement_m: FloatArray
     contact_point_rest_height_m: FloatArray | None = None
+    support_first_step: IntArray | None = None
     dropper_names: tuple[str, ...] = ()
     dropper_x_m: FloatArray = field(default_factory=lambda: np.zeros(0))
     dropper_force_N: FloatArray = field(default_factory=lambda: np.zeros((0, 0)))
+    dropper_first_step: IntArray | None = None
     steady_arm_names: tuple[str, ...] = ()
     steady_arm_x_m: FloatArray = field(default_factory=lambda: np.zeros(0))
     steady_arm_force_N: FloatArray = field(default_factory=lambda: np.zeros((0, 0)))
+    steady_arm_first_step: IntArray | None = None
     envelope_x_m: FloatArray = field(default_factory=lambda: np.zeros(0))
     envelope_wire: tuple[str, ...] = ()
     envelope_min_m: FloatArray = field(default_factory=lambda: np.zeros(0))
@@ -111,6 +124,19 @@ class TimeSeries:
     def dt_s(self) -> float:
         """Sampling interval [s]."""
         return float(self.time_s[1] - self.time_s[0]) if self.time_s.size > 1 else 0.0
+
+    def first_step(self, group: str) -> NDArray[np.intp]:
+        """First sample of each row of ``group``'s histories (``"support"``, ``"dropper"``,
+        ``"steady_arm"``): the stored steps, or 0 for rows of the whole record."""
+        rows = {
+            "support": self.support_displacement_m,
+            "dropper": self.dropper_force_N,
+            "steady_arm": self.steady_arm_force_N,
+        }[group]
+        first = getattr(self, f"{group}_first_step")
+        if first is None:
+            return np.zeros(rows.shape[0], dtype=np.intp)
+        return np.asarray(first, dtype=np.intp)
 
     @property
     def n_pantographs(self) -> int:
@@ -177,25 +203,28 @@ def write_timeseries(series: TimeSeries, path: Path) -> Path:
         s = f.create_group("supports")
         s.create_dataset("names", data=_strings(series.support_names))
         put(s, "x_m", series.support_x_m, "m")
-        put(s, "displacement_m", series.support_displacement_m.reshape(-1, series.time_s.size), "m")
+        n_t = series.time_s.size
+        put(s, "displacement_m", _rows(series.support_displacement_m, n_t), "m")
+        _put_first(s, series.first_step("support"))
         r = f.create_group("probes")
         r.create_dataset("names", data=_strings(series.probe_names))
         put(r, "x_m", series.probe_x_m, "m")
         put(r, "displacement_m", series.probe_displacement_m.reshape(-1, series.time_s.size), "m")
-        n_t = series.time_s.size
         d = f.create_group("droppers")
         d.attrs["section"] = "the droppers of the analysis section"
         d.create_dataset("names", data=_strings(series.dropper_names))
         put(d, "x_m", series.dropper_x_m, "m")
-        put(d, "force_N", series.dropper_force_N.reshape(-1, n_t), "N").attrs["sign"] = (
+        put(d, "force_N", _rows(series.dropper_force_N, n_t), "N").attrs["sign"] = (
             "tension positive"
         )
+        _put_first(d, series.first_step("dropper"))
         a = f.create_group("steady_arms")
         a.create_dataset("names", data=_strings(series.steady_arm_names))
         put(a, "x_m", series.steady_arm_x_m, "m")
-        put(a, "force_N", series.steady_arm_force_N.reshape(-1, n_t), "N").attrs["sign"] = (
+        put(a, "force_N", _rows(series.steady_arm_force_N, n_t), "N").attrs["sign"] = (
             "vertical force on the contact wire, upwards positive"
         )
+        _put_first(a, series.first_step("steady_arm"))
         e = f.create_group("contact_wire_envelope")
         e.create_dataset("wires", data=_strings(series.envelope_wire))
         put(e, "x_m", series.envelope_x_m, "m")
@@ -203,6 +232,24 @@ def write_timeseries(series: TimeSeries, path: Path) -> Path:
         put(e, "max_displacement_m", series.envelope_max_m, "m")
         put(e, "min_time_s", series.envelope_min_time_s, "s")
     return path
+
+
+def _rows(histories: FloatArray, n_t: int) -> FloatArray:
+    """Histories as ``(n, n_c)``; none as ``(0, n_t)``."""
+    a = np.asarray(histories)
+    return a.reshape(0, n_t) if a.size == 0 else a
+
+
+def _put_first(group: h5py.Group, first_step: IntArray) -> None:
+    ds = group.create_dataset("first_step", data=np.asarray(first_step, dtype=np.int64))
+    ds.attrs["meaning"] = (
+        "row j of the histories holds the samples first_step[j] ... first_step[j] + n_c - 1 of "
+        "time_s (analysis.history_window_m)"
+    )
+
+
+def _first(group: h5py.Group) -> IntArray | None:
+    return group["first_step"][()].astype(np.intp) if "first_step" in group else None
 
 
 def _section_fields(f: h5py.File, ps: list) -> dict[str, Any]:
@@ -218,6 +265,7 @@ def _section_fields(f: h5py.File, ps: list) -> dict[str, Any]:
             "dropper_names": _decode(d["names"][()]),
             "dropper_x_m": d["x_m"][()],
             "dropper_force_N": d["force_N"][()],
+            "dropper_first_step": _first(d),
         }
     if "steady_arms" in f:
         a = f["steady_arms"]
@@ -225,6 +273,7 @@ def _section_fields(f: h5py.File, ps: list) -> dict[str, Any]:
             "steady_arm_names": _decode(a["names"][()]),
             "steady_arm_x_m": a["x_m"][()],
             "steady_arm_force_N": a["force_N"][()],
+            "steady_arm_first_step": _first(a),
         }
     if "contact_wire_envelope" in f:
         e = f["contact_wire_envelope"]
@@ -246,9 +295,12 @@ def read_timeseries(path: Path | BinaryIO) -> TimeSeries:
     checked).
     """
     with h5py.File(path if hasattr(path, "read") else Path(path), "r") as f:
-        if int(f.attrs.get("format_version", 0)) != TIMESERIES_FORMAT_VERSION:
+        if int(f.attrs.get("format_version", 0)) not in _READABLE_VERSIONS:
             where = "" if hasattr(path, "read") else f"{path}: "
-            raise ValueError(f"{where}not an ocl-sim timeseries file of version 1")
+            raise ValueError(
+                f"{where}not an ocl-sim timeseries file of version "
+                + " or ".join(map(str, _READABLE_VERSIONS))
+            )
         keys = sorted(f["pantographs"].keys(), key=int)
         ps = [f["pantographs"][k] for k in keys]
         attrs = {}
@@ -274,6 +326,7 @@ def read_timeseries(path: Path | BinaryIO) -> TimeSeries:
             support_names=_decode(f["supports/names"][()]),
             support_x_m=f["supports/x_m"][()],
             support_displacement_m=f["supports/displacement_m"][()],
+            support_first_step=_first(f["supports"]),
             probe_names=_decode(f["probes/names"][()]),
             probe_x_m=f["probes/x_m"][()],
             probe_displacement_m=f["probes/displacement_m"][()],

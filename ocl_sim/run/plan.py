@@ -25,7 +25,7 @@ from ocl_sim.errors import ModelError
 from ocl_sim.model.kinematics import SpeedProfile
 from ocl_sim.model.model import Model
 from ocl_sim.model.pantograph import pantograph_chain, pantograph_matrices, uplift_force_for_mean
-from ocl_sim.post.filters import TAIL_S
+from ocl_sim.post.filters import TAIL_S, settling_steps
 from ocl_sim.run.geometry import analysis_section_m, line_spans, longest_contact_element_m
 from ocl_sim.solve.settings import DynamicSettings, PantographInput
 from ocl_sim.spec.scenario import Scenario
@@ -37,6 +37,7 @@ __all__ = [
     "RunPlan",
     "aerodynamic_ramp_forces_N",
     "dynamic_settings",
+    "history_margin_steps",
     "pantograph_inputs",
     "plan_run",
     "ramp_distance_m",
@@ -216,6 +217,14 @@ def plan_run(model: Model, scenario: Scenario, settings: DynamicSettings | None 
         advisories=tuple(advisories),
         ramp_distance_m=ramp_m,
     )
+
+
+def history_margin_steps(scenario: Scenario, time_step_s: float) -> int:
+    """Steps kept beyond ``analysis.history_window_m`` on each side of a history, so that the
+    low-pass filter of 9.1 gives within the window the values of the whole record (to
+    :data:`~ocl_sim.post.filters.EDGE_TOLERANCE`, :func:`~ocl_sim.post.filters.settling_steps`)."""
+    flt = scenario.analysis.filter
+    return settling_steps(flt.order, flt.cutoff_Hz, time_step_s, zero_phase=flt.zero_phase)
 
 
 def ramp_distance_m(scenario: Scenario) -> float:

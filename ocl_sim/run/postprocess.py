@@ -66,7 +66,8 @@ def postprocess(
       beside it, informative (it depends on the contact stiffness, docs/validation.md 2.2a).
     * Contact-point height and support displacements filtered like the force (9.1); range of
       the contact point over the longest span of the section, overlaps excluded (10.2);
-      maximum uplift at each support of the section attributed to each pantograph
+      maximum uplift at each support of the section attributed to each pantograph, within
+      ``analysis.history_window_m`` of its passage
       (:func:`ocl_sim.post.uplift.max_uplift_at_supports`). Where several spans share the
       maximum length (a uniform line) the largest of their ranges is taken, so that the result
       does not depend on which of identical spans comes first.
@@ -93,7 +94,14 @@ def postprocess(
             leading_x0_m=plan.leading_x0_m,
             ramp_distance_m=plan.ramp_distance_m,
         )
-        uplift = max_uplift_at_supports(series.time_s, sup_w, passage)
+        window_m = scenario.analysis.history_window_m
+        uplift = max_uplift_at_supports(
+            series.time_s,
+            sup_w,
+            passage,
+            limit_s=None if window_m is None else window_m / plan.speed_m_s,
+            first_step=series.first_step("support")[sup_in],
+        )
     labels = support_labels(scenario)
     bands = scenario.analysis.bands
     out = []

@@ -23,6 +23,7 @@ from ocl_sim.run.plan import (
     RunPlan,
     aerodynamic_ramp_forces_N,
     dynamic_settings,
+    history_margin_steps,
     pantograph_inputs,
     plan_run,
 )
@@ -127,6 +128,8 @@ def simulate_scenario(
             probes=prep.probes,
             section_m=prep.plan.section_m,
             record_droppers=prep.scenario.analysis.dropper_histories,
+            history_window_m=prep.scenario.analysis.history_window_m,
+            history_margin_steps=history_margin_steps(prep.scenario, prep.settings.time_step_s),
             steady_arm_force_N=eq.steady_arm_force_N,
             progress=progress,
             keep_system=keep_system,

@@ -262,6 +262,8 @@ def simulate(
     monitor: Callable[..., None] | None = None,
     travel_m: Callable[[NDArray[np.float64]], NDArray[np.float64]] | None = None,
     extra_head_force_N: NDArray[np.float64] | None = None,
+    history_window_m: float | None = None,
+    history_margin_steps: int = 0,
 ) -> Simulation:
     """Run the pantographs along the line, at constant speed or along given distances.
 
@@ -311,6 +313,11 @@ def simulate(
         ``(n_steps + 1, n_pantographs)`` (rows at :func:`step_times_s`): the static start
         takes row 0 with ``static_force_N``, step ``i`` weighs the rows ``i`` and ``i − 1`` like
         every force of HHT-α; None: none (the constant-force path, unchanged).
+    history_window_m, history_margin_steps
+        The supports', steady arms' and droppers' histories are kept while a pantograph is
+        within ``history_window_m`` of them, plus ``history_margin_steps`` on each side
+        (:func:`~ocl_sim.solve.history.history_windows`, ``analysis.history_window_m``);
+        None: the whole record.
 
     Returns
     -------
@@ -364,7 +371,11 @@ def simulate(
         head_extra=extra,
     )
     state = StepState.start(const, u, F, active, slack, Fp_start)
-    rec = Recorder(line, track, pant.n, n_steps, support_points, probes, section_m, record_droppers)
+
+    history = (history_window_m, history_margin_steps)
+    rec = Recorder(
+        line, track, pant.n, n_steps, support_points, probes, section_m, record_droppers, history
+    )
     rec.record(0, u, F, state.z, slack.size)
 
     t_loop = _time.perf_counter()

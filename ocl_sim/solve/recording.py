@@ -12,7 +12,7 @@ envelope of the contact wire's displacement at every node (9.3: the lowest point
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 from numpy.typing import NDArray
@@ -21,6 +21,7 @@ from ocl_sim.errors import SolverError
 from ocl_sim.model.model import Model
 from ocl_sim.results.timeseries import TimeSeries
 from ocl_sim.solve.contact import ContactTrack, contact_wires
+from ocl_sim.solve.history import WindowedRows, history_windows
 from ocl_sim.solve.line_system import LineSystem, PantographStack
 from ocl_sim.solve.settings import PantographInput
 
@@ -83,6 +84,7 @@ class SectionRecord:
         section_m: tuple[float, float] | None,
         n_steps: int,
         record_droppers: bool = True,
+        windows: Callable[[NDArray[np.float64]], tuple[NDArray[np.intp], int]] | None = None,
     ):
         model = line.model
         lo, hi = section_m if section_m is not None else (np.inf, -np.inf)
@@ -93,7 +95,11 @@ class SectionRecord:
             self.droppers = self.droppers[:0]
         self.d_up = line.dropper_upper[self.droppers]
         self.d_low = line.dropper_lower[self.droppers]
-        self.elongation = np.zeros((self.droppers.size, n_steps + 1))
+        x_d = d.x_m[self.droppers].astype(float)
+        first, n_cols = (
+            windows(x_d) if windows else (np.zeros(x_d.size, dtype=np.intp), n_steps + 1)
+        )
+        self.elongation = WindowedRows(first, n_cols, n_steps)
         idx, x, wire = [], [], []
         for j in contact_wires(model):
             w = model.wires[j]
@@ -110,8 +116,12 @@ class SectionRecord:
 
     def record(self, i: int, ue: NDArray) -> None:
         """Step ``i``: ``ue`` in solver numbering with the ground entry (0 for fixed DOFs)."""
-        if self.droppers.size:
-            np.subtract(ue[self.d_up], ue[self.d_low], out=self.elongation[:, i])
+        el = self.elongation
+        if self.droppers.size and el.whole:
+            np.subtract(ue[self.d_up], ue[self.d_low], out=el.data[:, i])
+        elif self.droppers.size:
+            rows = el.rows_at(i)
+            el.put(i, rows, ue[self.d_up[rows]] - ue[self.d_low[rows]])
         if self.node_idx.size:
             w = ue[self.node_idx]
             lower = w < self.w_min
@@ -133,9 +143,16 @@ class Recorder:
         probes: Sequence[Point],
         section_m: tuple[float, float] | None = None,
         record_droppers: bool = True,
+        history: tuple[float | None, int] = (None, 0),
     ) -> None:
+        """``history``: ``(half_width_m, margin_steps)`` of the supports' and droppers' windows
+        (:func:`history_windows`; ``analysis.history_window_m``), ``None``: whole records."""
         self.track = track
-        self.section = SectionRecord(line, section_m, n_steps, record_droppers)
+
+        def windows(x_m: NDArray[np.float64]) -> tuple[NDArray[np.intp], int]:
+            return history_windows(x_m, track.x_m, *history)
+
+        self.section = SectionRecord(line, section_m, n_steps, record_droppers, windows)
         self.support_points = list(support_points)
         self.probes = list(probes)
         sup_dofs, sup_N = _rows(line, self.support_points)
@@ -151,9 +168,11 @@ class Recorder:
         self.F = np.zeros((n_steps + 1, n_q))
         self.z = np.zeros((n_steps + 1, n_z))
         self.wire = np.full((n_steps + 1, n_q), np.nan)
-        # support by step (the layout of TimeSeries.support_displacement_m): the histories of
-        # a whole-line section grow as length x duration, so they are kept once, not copied
-        self.sup = np.zeros((sup_dofs.shape[0], n_steps + 1))
+        # support by step (the layout of TimeSeries.support_displacement_m), each support over
+        # its window (analysis.history_window_m): whole histories of a whole-line section grow
+        # as length x duration; they are kept once, not copied
+        x_s = np.array([p[2] for p in self.support_points], dtype=float)
+        self.sup = WindowedRows(*windows(x_s), n_steps)
         self.prb = np.zeros((n_steps + 1, self.prb_dofs.shape[0]))
         self.n_slack = np.zeros(n_steps + 1, dtype=np.intp)
 
@@ -165,10 +184,17 @@ class Recorder:
         self.wire[i] = track.static_height_m[i] + np.einsum(
             "qk,qk->q", track.shape[i], ue[track.dofs[i]]
         )
-        if self.sup_nodal:
-            self.sup[:, i] = ue[self.sup_idx]
+        sup = self.sup
+        if sup.whole and self.sup_nodal:
+            sup.data[:, i] = ue[self.sup_idx]
+        elif sup.whole and self.sup_dofs.size:
+            sup.data[:, i] = np.einsum("sk,sk->s", self.sup_N, ue[self.sup_dofs])
         elif self.sup_dofs.size:
-            self.sup[:, i] = np.einsum("sk,sk->s", self.sup_N, ue[self.sup_dofs])
+            rows = sup.rows_at(i)
+            if self.sup_nodal:
+                sup.put(i, rows, ue[self.sup_idx[rows]])
+            else:
+                sup.put(i, rows, np.einsum("sk,sk->s", self.sup_N[rows], ue[self.sup_dofs[rows]]))
         if self.prb_dofs.size:
             self.prb[i] = np.einsum("sk,sk->s", self.prb_N, ue[self.prb_dofs])
         self.n_slack[i] = n_slack
@@ -234,7 +260,8 @@ class Recorder:
             ),
             support_names=tuple(s[0] for s in sp_),
             support_x_m=np.array([s[2] for s in sp_], dtype=float),
-            support_displacement_m=self.sup,
+            support_displacement_m=self.sup.data,
+            support_first_step=self.sup.first_step,
             probe_names=tuple(s[0] for s in pr),
             probe_x_m=np.array([s[2] for s in pr], dtype=float),
             probe_displacement_m=self.prb.T.copy(),
@@ -257,8 +284,9 @@ class Recorder:
                 np.asarray(R, dtype=float)[sel],
                 d.stiffness_tension_N_m[sel],
                 d.stiffness_compression_N_m[sel],
-                sec.elongation,
+                sec.elongation.data,
             ),
+            "dropper_first_step": sec.elongation.first_step,
             "envelope_x_m": sec.node_x_m.copy(),
             "envelope_wire": tuple(model.wires[int(j)].name for j in sec.node_wire),
             "envelope_min_m": np.where(np.isfinite(sec.w_min), sec.w_min, np.nan),
@@ -271,12 +299,13 @@ class Recorder:
         if V0 is not None and arms:
             lo, hi = sec.section_m
             keep = np.flatnonzero((sa.x_m >= lo - 1e-9) & (sa.x_m <= hi + 1e-9))
-            force = self.sup[keep]  # V0 − k·w, in place: one array the size of the histories
+            force = self.sup.data[keep]  # V0 − k·w, in place: one array the size of the histories
             force *= -sa.stiffness_N_m[keep, None]
             force += np.asarray(V0, dtype=float)[keep, None]
             out |= {
                 "steady_arm_names": tuple(self.support_points[k][0] for k in keep),
                 "steady_arm_x_m": sa.x_m[keep].astype(float),
                 "steady_arm_force_N": force,
+                "steady_arm_first_step": self.sup.first_step[keep],
             }
         return out

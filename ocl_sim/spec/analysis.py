@@ -97,4 +97,13 @@ class AnalysisSpec(StrictModel):
     ``droppers/force_N``: the loads of a fatigue check). ``false``: none are kept — on a long
     section they are most of a run's memory, which then grows with the square of the line's
     length (docs/realistic_lines.md "Overlaps and long lines")."""
+    history_window_m: PositiveFloat | None = 500.0
+    """How long the histories of each support, steady arm and dropper are kept: while a
+    pantograph is within this distance of it (from the leading pantograph's arrival at
+    ``x − D`` to the last one's departure past ``x + D``), plus the settling of the low-pass
+    filter on either side. The uplift of 9.3 caused by a pantograph is the maximum within
+    ``±D`` of its passage. The default, 500 m, is more than the line moves ahead of a
+    pantograph (375–492 m measured, docs/benchmarks.md "Speed"), and keeps a run's memory
+    linear in the line's length; ``null``: the whole record (memory grows with the square of a
+    whole-line section's length; docs/postprocessing.md "Uplift at the supports")."""
     probes: list[ProbeSpec] = []

@@ -4,29 +4,15 @@ histories are an output only), while the memory estimate drops by their share.""
 
 import json
 
-from builders import short_scenario_text
-from typer.testing import CliRunner
+from builders import run_short_variants
 
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.assess.memory import memory_estimate
-from ocl_sim.cli import app
 from ocl_sim.results.timeseries import read_timeseries
-
-runner = CliRunner()
 
 
 def test_without_dropper_histories_the_results_are_the_same(tmp_path):
-    on = short_scenario_text("kept", static=False)
-    off = short_scenario_text("none", static=False).replace(
-        "analysis:\n", "analysis:\n  dropper_histories: false\n"
-    )
-    (tmp_path / "kept.yaml").write_text(on, encoding="utf-8")
-    (tmp_path / "none.yaml").write_text(off, encoding="utf-8")
-    out = tmp_path / "out"
-    result = runner.invoke(
-        app, ["run", str(tmp_path / "kept.yaml"), str(tmp_path / "none.yaml"), "-o", str(out)]
-    )
-    assert result.exit_code in (0, 1), result.output
+    out = run_short_variants(tmp_path, {"kept": "", "none": "dropper_histories: false"})
     a, b = (json.loads((out / n / "summary.json").read_text()) for n in ("kept", "none"))
     assert a["pantographs"] == b["pantographs"]
     assert a["checks"] == b["checks"]

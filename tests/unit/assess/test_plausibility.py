@@ -185,7 +185,10 @@ def test_fine_mesh_beyond_the_machine_memory_is_a_located_error(write):
     assert "whole columns" in msg  # the column cache widened to the whole line
 
 
-def test_ten_thousand_spans_beyond_the_machine_memory_is_a_located_error(write):
+def test_ten_thousand_spans_beyond_the_machine_memory_is_a_located_error(write, monkeypatch):
+    # an 8-GiB machine: with the supports' histories kept over windows (history_window_m) the
+    # 550-km line needs the model's DOFs and the per-step records, about 13 GiB
+    monkeypatch.setattr(mem, "machine_memory_bytes", lambda: 8 * GIB)
     ((path, msg),) = _errors(write(("uniform: {n_spans: 10}", "uniform: {n_spans: 10000}")))
     assert path == "catenary.uniform.n_spans"
     assert "550 km of line" in msg and "time steps" in msg

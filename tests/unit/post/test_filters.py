@@ -144,3 +144,25 @@ def test_filter_info_states_design_and_effective_order():
     assert info["design_cutoff_Hz"] == pytest.approx(21.5242, abs=1e-4)
     assert "-3 dB at the cut-off 20 Hz" in info["note"]
     assert filter_info(ORDER, CUTOFF_HZ, zero_phase=False)["effective_order"] == 6
+
+
+def test_settling_steps_bound_the_edge_transient_of_a_cut_record():
+    """Filtering a part of a record gives, more than ``settling_steps`` samples from its ends,
+    the values of the whole record filtered, to the tolerance (relative to the amplitude)."""
+    from ocl_sim.post.filters import settling_steps
+
+    dt = 1e-3
+    rng = np.random.default_rng(0)
+    x = np.cumsum(rng.normal(size=20_000))
+    x /= np.abs(x).max()
+    for order, zero_phase, tol in ((6, True, 1e-12), (6, False, 1e-12), (2, True, 1e-6)):
+        m = settling_steps(order, 20.0, dt, zero_phase=zero_phase, tolerance=tol)
+        full = butterworth_lowpass(x, dt, order, 20.0, zero_phase=zero_phase)
+        part = butterworth_lowpass(x[5000:12000], dt, order, 20.0, zero_phase=zero_phase)
+        inner = slice(m, -m) if zero_phase else slice(m, None)
+        assert np.abs(part - full[5000:12000])[inner].max() < tol
+        # and the bound is not loose by orders: a tenth of it leaves a larger transient
+        few = slice(m // 10, -(m // 10)) if zero_phase else slice(m // 10, None)
+        assert np.abs(part - full[5000:12000])[few].max() > 100 * tol
+    with pytest.raises(ValueError, match="tolerance"):
+        settling_steps(6, 20.0, dt, tolerance=1.0)

@@ -101,3 +101,37 @@ def test_longest_plain_span():
     assert longest_plain_span(starts, ends, [False] * 5) == 2
     with pytest.raises(ValueError, match="overlap"):
         longest_plain_span(starts, ends, [True] * 5)
+
+
+def test_limit_cuts_every_window_to_the_passage_plus_minus_the_limit():
+    t = np.array([[10.0, 11.0], [12.0, 13.0]])
+    start, end = attribution_windows_s(t, limit_s=0.5)
+    np.testing.assert_allclose(start, t - 0.5)
+    np.testing.assert_allclose(end, t + 0.5)
+    start, end = attribution_windows_s(t, limit_s=5.0)  # wider than the midpoint rule: no effect
+    np.testing.assert_allclose(start, [[9.0, 10.0], [11.0, 12.0]])
+    start, end = attribution_windows_s(t[:1], limit_s=2.0)  # a lone pantograph: ±limit
+    np.testing.assert_allclose(end - start, 4.0)
+    with pytest.raises(ValueError, match="positive"):
+        attribution_windows_s(t, limit_s=0.0)
+
+
+def test_rows_kept_over_a_window_give_the_maximum_of_the_whole_rows():
+    """A history kept from ``first_step`` (``TimeSeries.support_first_step``) gives the same
+    peak and time as the whole record, as long as the window holds the attribution window."""
+    t = np.arange(0.0, 10.0, DT_S)
+    w = np.stack([_bump(t, 3.0, 0.04) + _bump(t, 8.0, 0.07), _bump(t, 7.0, 0.05)])
+    whole = max_uplift_at_supports(t, w, [[3.0, 7.0]], limit_s=1.0)
+    first = np.array([1000, 5500])
+    n_c = 3000
+    rows = np.stack([w[j, f : f + n_c] for j, f in enumerate(first)])
+    kept = max_uplift_at_supports(t, rows, [[3.0, 7.0]], limit_s=1.0, first_step=first)
+    assert np.array_equal(kept.max_uplift_m, whole.max_uplift_m)
+    assert np.array_equal(kept.time_of_max_s, whole.time_of_max_s)
+    # the later, higher bump of support 1 lies outside ±1 s: not this passage's uplift
+    assert kept.max_uplift_m[0, 0] == pytest.approx(0.04)
+    # a window reaching past a row sees only the row's samples; outside it nothing
+    late = max_uplift_at_supports(t, rows, [[9.5, 9.9]], limit_s=0.1, first_step=first)
+    assert np.all(np.isnan(late.max_uplift_m))
+    with pytest.raises(ValueError, match="in the record"):
+        max_uplift_at_supports(t, rows, [[3.0, 7.0]], first_step=np.array([0, 9000]))

@@ -70,7 +70,7 @@ def test_timeseries_units_are_attributes(tmp_path):
     with h5py.File(path) as f:
         assert f["pantographs/1/contact_force_N"].attrs["unit"] == "N"
         assert f["supports/displacement_m"].attrs["unit"] == "m"
-        assert f.attrs["format_version"] == 1
+        assert f.attrs["format_version"] == 2
 
 
 def test_summary_round_trip_writes_nan_as_null(tmp_path):
@@ -97,3 +97,28 @@ def test_summary_missing_key_is_refused(tmp_path):
     path.write_text(json.dumps(d), encoding="utf-8")
     with pytest.raises(ScenarioError, match=r"pantographs\[0\]\.std_5_20_N: Field required"):
         read_summary(path)
+
+
+def test_windowed_histories_round_trip_and_version_1_files_read_as_whole_records(tmp_path):
+    import dataclasses
+
+    import h5py
+
+    s = _series()
+    rows = np.random.default_rng(2).normal(0, 0.01, (2, 20))
+    w = dataclasses.replace(s, support_displacement_m=rows, support_first_step=np.array([3, 30]))
+    r = read_timeseries(write_timeseries(w, tmp_path / "w.h5"))
+    assert np.array_equal(r.support_displacement_m, rows)
+    assert r.first_step("support").tolist() == [3, 30]
+    assert r.first_step("dropper").size == 0
+    # a file of version 1 (whole records, no first_step) reads with first steps 0
+    path = write_timeseries(s, tmp_path / "v1.h5")
+    with h5py.File(path, "a") as f:
+        f.attrs["format_version"] = 1
+        del f["supports/first_step"]
+    r = read_timeseries(path)
+    assert r.support_first_step is None and r.first_step("support").tolist() == [0, 0]
+    with h5py.File(path, "a") as f:
+        f.attrs["format_version"] = 3
+    with pytest.raises(ValueError, match="version 1 or 2"):
+        read_timeseries(path)
