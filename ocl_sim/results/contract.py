@@ -86,7 +86,10 @@ class RunInfo(ContractModel):
     uplift_force_N: list[Number]
     """Static uplift force of each pantograph finally used [N]."""
     passes: Index
-    """Runs made (more than 1 where the uplift was corrected to meet the mean force)."""
+    """Full passages made (more than 1 where the uplift was corrected again after the first)."""
+    prepass_time_step_s: Number | None = None
+    """Time step of the coarse pre-pass that predicted the uplift forces of the first passage
+    [s] (``ocl_sim.run.mean_force``); absent or None where none ran."""
     advisories: list[str] = []
     """Notes that are not errors (run-in, time step, plausibility); empty where absent."""
 

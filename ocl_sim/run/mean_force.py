@@ -7,16 +7,25 @@ the mean over the analysis section then misses the target by the roof spring's f
 mean dynamic offset of the lowest stage (3–6 N at 320 km/h, docs/dynamic.md). Where the miss
 exceeds the tolerance, the passage is repeated with ``F`` corrected by the miss.
 :func:`simulate_to_mean_force` is that loop, for ``ocl run`` and the benchmarks alike.
+
+The miss is a quasi-static quantity (the mean offset of the lowest stage, the roof damper's
+share of the mean climb), so a passage at a coarser time step predicts it: before the first full
+passage a **pre-pass** at :data:`PREPASS_STEP_FACTOR` times ``solver.time_step_s`` (a quarter of
+the steps) gives the corrected forces, and the full passage usually meets the tolerance at once
+(docs/dynamic.md "Mean contact force": the pre-pass's prediction missed the two-pass forces of
+the shipped scenarios by at most 0.05 N at 4 ms, 0.24 N at 8 ms). The full passages' loop
+checks the tolerance as before, so the pre-pass only saves time; it never decides a result.
 """
 
 from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from ocl_sim.assess.quantities import mean_force_corrected, target_mean_forces_N
+from ocl_sim.errors import SolverError
 from ocl_sim.run.postprocess import postprocess
 from ocl_sim.run.prepare import Prepared, simulate_scenario
 from ocl_sim.solve.dynamic import Simulation
@@ -24,6 +33,7 @@ from ocl_sim.solve.dynamic import Simulation
 __all__ = [
     "MAX_MEAN_FORCE_PASSES",
     "MEAN_FORCE_TOLERANCE_N",
+    "PREPASS_STEP_FACTOR",
     "MeanForceRun",
     "simulate_to_mean_force",
 ]
@@ -32,6 +42,11 @@ __all__ = [
 MEAN_FORCE_TOLERANCE_N = 0.2
 #: Runs at most (the first plus corrections of the uplift).
 MAX_MEAN_FORCE_PASSES = 3
+#: Time step of the pre-pass over the run's [-]: at 4 the prediction of the corrected forces
+#: missed the two-pass forces of the five shipped two-pass scenarios by 0.005–0.042 N, a fifth
+#: of :data:`MEAN_FORCE_TOLERANCE_N`; at 8 by up to 0.24 N (annexA_id2), more than it
+#: (docs/dynamic.md "Mean contact force").
+PREPASS_STEP_FACTOR = 4
 
 
 @dataclass(frozen=True)
@@ -47,9 +62,15 @@ class MeanForceRun:
     forces_N
         Head forces the last passage ran with (``summary.json`` ``run.uplift_force_N``) [N].
     passes
-        Passages run (1 = no correction).
+        Full passages run (1 = no correction after the pre-pass, if any).
     wall_s
-        Wall time of each passage, simulation and post-processing [s].
+        Wall time of each full passage, simulation and post-processing [s].
+    prepass_time_step_s
+        Time step of the pre-pass that predicted the first passage's forces [s]; None where
+        none ran (no corrected pantograph, forces given, one pass asked, or the pre-pass
+        failed).
+    prepass_wall_s
+        Its wall time [s] (0 where none ran).
     """
 
     simulation: Simulation
@@ -57,6 +78,8 @@ class MeanForceRun:
     forces_N: list[float]
     passes: int
     wall_s: tuple[float, ...]
+    prepass_time_step_s: float | None = None
+    prepass_wall_s: float = 0.0
 
 
 def simulate_to_mean_force(
@@ -67,6 +90,7 @@ def simulate_to_mean_force(
     max_passes: int = MAX_MEAN_FORCE_PASSES,
     progress: Callable[[float], None] | None = None,
     on_pass: Callable[[int], None] | None = None,
+    prepass: bool = True,
 ) -> MeanForceRun:
     """Passages of the train until every mean contact force is within ``tolerance_N`` of its
     target (:func:`~ocl_sim.assess.quantities.target_mean_forces_N`), at most ``max_passes``.
@@ -81,8 +105,8 @@ def simulate_to_mean_force(
     prep
         The prepared run (:func:`~ocl_sim.run.prepare.prepare`).
     forces_N
-        Head forces of the first pass [N] (default: the targets; e.g. the corrected forces of
-        a base run, for a variant of it).
+        Head forces of the first pass [N] (default: the targets, corrected by the pre-pass;
+        e.g. the corrected forces of a base run, for a variant of it: no pre-pass then).
     tolerance_N
         Miss of the mean accepted [N].
     max_passes
@@ -90,7 +114,12 @@ def simulate_to_mean_force(
     progress
         The solver's progress callback (fraction done of each pass).
     on_pass
-        Called with the pass number (1, 2, …) before each pass (e.g. to label a progress bar).
+        Called with the pass number (1, 2, …) before each pass, 0 before the pre-pass (e.g. to
+        label a progress bar).
+    prepass
+        Predict the first passage's forces by a passage at :data:`PREPASS_STEP_FACTOR` times
+        the time step (where the targets are the start, a pantograph is corrected and more than
+        one pass is allowed).
 
     Raises
     ------
@@ -104,6 +133,15 @@ def simulate_to_mean_force(
     targets = target_mean_forces_N(scenario)
     corrected = mean_force_corrected(scenario)
     forces = list(targets if forces_N is None else forces_N)
+    coarse_dt, coarse_s = None, 0.0
+    if prepass and forces_N is None and max_passes > 1 and any(corrected):
+        if on_pass is not None:
+            on_pass(0)
+        t0 = time.perf_counter()
+        predicted = _prepass_forces(prep, forces, targets, corrected, tolerance_N, progress)
+        coarse_s = time.perf_counter() - t0
+        if predicted is not None:
+            forces, coarse_dt = predicted, PREPASS_STEP_FACTOR * prep.settings.time_step_s
     walls: list[float] = []
     passes = 0
     while True:
@@ -121,4 +159,37 @@ def simulate_to_mean_force(
         if max(abs(m) for m in miss) <= tolerance_N or passes >= max_passes:
             break
         forces = [f + m for f, m in zip(forces, miss, strict=True)]
-    return MeanForceRun(sim, results, forces, passes, tuple(walls))
+    return MeanForceRun(sim, results, forces, passes, tuple(walls), coarse_dt, coarse_s)
+
+
+def _prepass_forces(
+    prep: Prepared,
+    forces: list[float],
+    targets: list[float],
+    corrected: list[bool],
+    tolerance_N: float,
+    progress: Callable[[float], None] | None = None,
+) -> list[float] | None:
+    """The forces corrected by a passage at :data:`PREPASS_STEP_FACTOR` times the time step,
+    by the rule of the full passages: unchanged where every miss is within ``tolerance_N``
+    (the passage that would have been accepted as it is); None where that passage fails (a
+    time step too coarse for the filter or the solver: the full passages then start from
+    ``forces``)."""
+    coarse = replace(
+        prep,
+        settings=replace(
+            prep.settings, time_step_s=PREPASS_STEP_FACTOR * prep.settings.time_step_s
+        ),
+    )
+    try:
+        sim = simulate_scenario(coarse, forces, progress=progress)
+        results = postprocess(sim.series, prep.scenario, prep.equilibrium.model, prep.plan)
+    except (SolverError, ValueError):
+        return None
+    miss = [
+        (t - r["mean_N"]) if fixed else 0.0
+        for t, r, fixed in zip(targets, results, corrected, strict=True)
+    ]
+    if max(abs(m) for m in miss) <= tolerance_N:
+        return list(forces)
+    return [f + m for f, m in zip(forces, miss, strict=True)]

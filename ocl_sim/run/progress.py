@@ -6,7 +6,9 @@ one's mean contact force misses its tolerance, so the number of passes is not kn
 advance: the bar takes the pass under way as the last one. Pass ``k``
 at fraction ``f`` of its own time steps is ``(k − 1 + f)/k`` of the run; when a corrected pass
 starts, the bar is rescaled to the passes now known (the start of pass 2 is 50 %) and says so,
-and the estimate of the time left counts the whole new pass. It never restarts at 0 %.
+and the estimate of the time left counts the whole new pass. It never restarts at 0 %. A
+pre-pass at a coarser time step (``on_pass(0)``) takes the first :data:`PREPASS_SHARE` of the
+bar, the passes the rest.
 
 On a terminal the bar is redrawn in place (``\\r``); otherwise (a log file, a pipe, CI) one line
 is written each time the run crosses another 10 %, and one when a corrected pass starts.
@@ -27,6 +29,9 @@ QUIET_FOR_S = 1.0
 BAR_WIDTH = 30
 #: Steps of the line-per-step output when the stream is not a terminal [fraction of the run].
 LINE_STEP = 0.1
+#: Share of the bar for the mean-force loop's pre-pass [-]: at 4x the time step it costs about a
+#: quarter of a passage, a fifth of a run of one pre-pass and one passage.
+PREPASS_SHARE = 0.2
 
 
 def format_duration(seconds: float) -> str:
@@ -73,6 +78,7 @@ class Progress:
         self.shown = False
         self.prefix = ""
         self.passes = 1
+        self.offset, self.scale = 0.0, 1.0
         self.fraction = 0.0
         isatty = getattr(self.stream, "isatty", None)
         self.terminal = bool(isatty()) if callable(isatty) else False
@@ -83,7 +89,7 @@ class Progress:
     def overall(self, fraction: float) -> float:
         """Fraction of the whole run done at ``fraction`` of the current pass."""
         f = min(max(float(fraction), 0.0), 1.0)
-        return (self.passes - 1 + f) / self.passes
+        return self.offset + self.scale * (self.passes - 1 + f) / self.passes
 
     def elapsed_s(self) -> float:
         """Seconds since the bar was made."""
@@ -109,7 +115,13 @@ class Progress:
 
     # -- calls ----------------------------------------------------------------------------------
     def start_pass(self, n: int) -> None:
-        """Pass ``n`` (from 1) begins: a corrected pass of the mean force when ``n > 1``."""
+        """Pass ``n`` (from 1) begins: a corrected pass of the mean force when ``n > 1``; 0: the
+        pre-pass, which takes the first :data:`PREPASS_SHARE` of the bar."""
+        if n == 0:
+            self.offset, self.scale, self.prefix = 0.0, PREPASS_SHARE, "pre-pass "
+            return
+        if self.prefix == "pre-pass ":
+            self.offset, self.scale = PREPASS_SHARE, 1.0 - PREPASS_SHARE
         self.passes = max(int(n), 1)
         self.prefix = f"pass {self.passes} " if self.passes > 1 else ""
         self.fraction = 0.0

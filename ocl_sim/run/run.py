@@ -66,8 +66,8 @@ def run_scenario(loaded: LoadedScenario, output_dir: Path, progress: bool = True
     the target by more than :data:`~ocl_sim.run.mean_force.MEAN_FORCE_TOLERANCE_N`, the run
     is repeated with the uplift corrected by the miss (at most
     :data:`~ocl_sim.run.mean_force.MAX_MEAN_FORCE_PASSES` runs;
-    :func:`~ocl_sim.run.mean_force.simulate_to_mean_force`): Table 3 prescribes the mean
-    force, not the uplift.
+    :func:`~ocl_sim.run.mean_force.simulate_to_mean_force`, whose coarse pre-pass predicts
+    the correction before the first): Table 3 prescribes the mean force, not the uplift.
 
     Raises
     ------
@@ -85,7 +85,14 @@ def run_scenario(loaded: LoadedScenario, output_dir: Path, progress: bool = True
     checks = assess(results, scenario)
     series = passage.simulation.series
     summary = build_summary(
-        loaded, prep, results, checks, forces, passage.passes, contact_wire_movement(series)
+        loaded,
+        prep,
+        results,
+        checks,
+        forces,
+        passage.passes,
+        contact_wire_movement(series),
+        prepass_time_step_s=passage.prepass_time_step_s,
     )
     series.attributes.update(
         scenario=scenario.name,

@@ -86,6 +86,7 @@ def build_summary(
     forces: list[float],
     passes: int,
     contact_wire: dict[str, Any] | None = None,
+    prepass_time_step_s: float | None = None,
 ) -> Summary:
     """The ``summary.json`` of a run: a :class:`~ocl_sim.results.contract.Summary`.
 
@@ -120,6 +121,7 @@ def build_summary(
             end_clearance_m=plan.end_clearance_m,
             uplift_force_N=list(forces),
             passes=passes,
+            prepass_time_step_s=prepass_time_step_s,
             advisories=list(plan.advisories),
         ),
         equilibrium=equilibrium_summary(prep.equilibrium),

@@ -125,3 +125,18 @@ def test_off_a_terminal_a_corrected_pass_says_so_and_goes_on_from_half():
     assert lines[0] == "case: pass 2 (mean force corrected)"
     pcts = [int(line.split("%")[0].split()[-1]) for line in lines[1:]]
     assert pcts == [60, 70, 80, 90, 100]
+
+
+def test_a_prepass_takes_the_first_share_of_the_bar_and_it_never_goes_back():
+    from ocl_sim.run.progress import PREPASS_SHARE
+
+    bar, _ = _bar(io.StringIO())
+    bar.start_pass(0)
+    assert bar.overall(0.5) == pytest.approx(0.5 * PREPASS_SHARE)
+    assert bar.text(0.5).startswith("case pre-pass [")
+    bar.start_pass(1)
+    assert bar.overall(0.0) == pytest.approx(PREPASS_SHARE)
+    assert bar.overall(1.0) == pytest.approx(1.0)
+    assert "pre-pass" not in bar.text(0.5)
+    bar.start_pass(2)  # a corrected passage after all: the passes share the rest
+    assert bar.overall(0.0) == pytest.approx(PREPASS_SHARE + 0.5 * (1.0 - PREPASS_SHARE))
