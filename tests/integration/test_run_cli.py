@@ -79,7 +79,11 @@ def test_annex_a_id1_writes_the_contract(tmp_path):
     ts = read_timeseries(folder / "timeseries.h5")
     assert ts.contact_force_N.shape[0] == 2
     assert np.isfinite(ts.contact_force_N).all()
-    assert ts.support_displacement_m.shape == (49, ts.time_s.size)  # 51 supports, anchors out
+    n_s, n_c = ts.support_displacement_m.shape
+    assert n_s == 49  # 51 supports, anchors out
+    # each support over its window (analysis.history_window_m: 500 m of a 2.75-km line)
+    first = ts.first_step("support")
+    assert n_c < ts.time_s.size and first.shape == (49,) and (first + n_c <= ts.time_s.size).all()
 
 
 def test_progress_bar_only_after_a_second():
