@@ -31,6 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from ocl_sim.assess.inputs import load_scenario
+from ocl_sim.assess.memory import memory_estimate
 from ocl_sim.assess.static_check import run_static_check
 from ocl_sim.assess.validity import coverage, scenario_facts
 from ocl_sim.batch.certify_pantograph import (
@@ -113,11 +114,16 @@ class Case:
         ``static`` (7.3), ``reference_model`` (11), ``line_test`` (10) or ``other``.
     path
         The scenario file.
+    cost
+        Estimated work of a dynamic run, DOFs × time steps
+        (:func:`~ocl_sim.assess.memory.memory_estimate`; 0 for a static case): the pool takes
+        the heaviest first.
     """
 
     id: str
     kind: str
     path: str
+    cost: float = 0.0
 
 
 def default_scenarios() -> list[Path]:
@@ -151,7 +157,8 @@ def plan_cases(paths: Sequence[Path]) -> list[Case]:
                 cases.append(Case(f"static-{sc.name}", "static", str(Path(path))))
         kind = sc.validation.dynamic.kind
         kind = kind if kind in ("reference_model", "line_test") else "other"
-        cases.append(Case(sc.name, kind, str(Path(path))))
+        est = memory_estimate(sc)
+        cases.append(Case(sc.name, kind, str(Path(path)), float(est.n_dof) * est.n_steps))
     ids = [c.id for c in cases]
     dupes = sorted({i for i in ids if ids.count(i) > 1})
     if dupes:
@@ -292,8 +299,8 @@ def write_certificate(
         for c in cases:
             done(run_case(c, str(output_dir)))
     else:
-        # heaviest first so that the pool ends together
-        order = sorted(cases, key=lambda c: c.kind == "static")
+        # heaviest first (longest processing time first) so that the pool ends together
+        order = sorted(cases, key=lambda c: (c.kind == "static", -c.cost))
         # spawned workers with one BLAS thread each, ending with this process (local_pool)
         with local_pool(n) as pool:
             futures = [pool.submit(run_case, c, str(output_dir)) for c in order]

@@ -7,6 +7,8 @@ import numpy as np
 import pytest
 from builders import pantograph_dict, summary_model
 
+from ocl_sim.assess.inputs import load_scenario
+from ocl_sim.assess.memory import memory_estimate
 from ocl_sim.assess.validity import coverage
 from ocl_sim.batch import certify
 from ocl_sim.report.certificate import (
@@ -80,6 +82,11 @@ def test_default_suite_files_exist_and_plan_static_checks_once_per_line():
         "static-annexB2",
     ]
     assert len(cases) == len(certify.SUITE) + 4
+    # the pool's order: the work of each dynamic run estimated as DOFs x steps, statics none
+    est = {c.id: memory_estimate(load_scenario(c.path).scenario) for c in cases}
+    for c in cases:
+        work = 0.0 if c.kind == "static" else float(est[c.id].n_dof) * est[c.id].n_steps
+        assert c.cost == work and (c.kind == "static" or c.cost > 0.0), c.id
 
 
 def test_verdict_needs_every_case():
