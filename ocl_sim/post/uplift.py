@@ -186,10 +186,10 @@ def max_uplift_at_supports(
     w = np.atleast_2d(np.asarray(uplift_m, dtype=float))
     passage = np.atleast_2d(np.asarray(passage_time_s, dtype=float))
     first = np.zeros(w.shape[0], dtype=np.intp) if first_step is None else np.asarray(first_step)
-    if t.ndim != 1 or first.shape != (w.shape[0],):
-        raise ValueError(f"first_step must have shape ({w.shape[0]},), got {first.shape}")
-    if first_step is None and w.shape[1] != t.size:
+    if t.ndim != 1 or (first_step is None and w.shape[1] != t.size):
         raise ValueError(f"uplift_m must have shape (n_s, {t.size}), got {w.shape}")
+    if first.shape != (w.shape[0],):
+        raise ValueError(f"first_step must have shape ({w.shape[0]},), got {first.shape}")
     if np.any(first < 0) or np.any(first + w.shape[1] > t.size):
         raise ValueError(f"rows of {w.shape[1]} samples from first_step must lie in the record")
     if passage.shape[1] != w.shape[0]:
