@@ -15,6 +15,8 @@ the steps) gives the corrected forces, and the full passage usually meets the to
 (docs/dynamic.md "Mean contact force": the pre-pass's prediction missed the two-pass forces of
 the shipped scenarios by at most 0.05 N at 4 ms, 0.24 N at 8 ms). The full passages' loop
 checks the tolerance as before, so the pre-pass only saves time; it never decides a result.
+It runs where a corrected pantograph has a roof spring (:func:`roof_springs`), the systematic
+part of the miss.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ from typing import Any
 
 from ocl_sim.assess.quantities import mean_force_corrected, target_mean_forces_N
 from ocl_sim.errors import SolverError
+from ocl_sim.model.pantograph import pantograph_chain
 from ocl_sim.run.postprocess import postprocess
 from ocl_sim.run.prepare import Prepared, simulate_scenario
 from ocl_sim.solve.dynamic import Simulation
@@ -35,6 +38,7 @@ __all__ = [
     "MEAN_FORCE_TOLERANCE_N",
     "PREPASS_STEP_FACTOR",
     "MeanForceRun",
+    "roof_springs",
     "simulate_to_mean_force",
 ]
 
@@ -118,8 +122,8 @@ def simulate_to_mean_force(
         label a progress bar).
     prepass
         Predict the first passage's forces by a passage at :data:`PREPASS_STEP_FACTOR` times
-        the time step (where the targets are the start, a pantograph is corrected and more than
-        one pass is allowed).
+        the time step (where the targets are the start, a corrected pantograph has a roof
+        spring, :func:`roof_springs`, and more than one pass is allowed).
 
     Raises
     ------
@@ -134,7 +138,13 @@ def simulate_to_mean_force(
     corrected = mean_force_corrected(scenario)
     forces = list(targets if forces_N is None else forces_N)
     coarse_dt, coarse_s = None, 0.0
-    if prepass and forces_N is None and max_passes > 1 and any(corrected):
+    springs = roof_springs(scenario)
+    if (
+        prepass
+        and forces_N is None
+        and max_passes > 1
+        and any(c and k for c, k in zip(corrected, springs, strict=True))
+    ):
         if on_pass is not None:
             on_pass(0)
         t0 = time.perf_counter()
@@ -160,6 +170,24 @@ def simulate_to_mean_force(
             break
         forces = [f + m for f, m in zip(forces, miss, strict=True)]
     return MeanForceRun(sim, results, forces, passes, tuple(walls), coarse_dt, coarse_s)
+
+
+def roof_springs(scenario: Any) -> list[bool]:
+    """Whether each pantograph of the train has a roof spring (``k > 0`` on its lowest stage;
+    a transfer function counts as one): the systematic part of the mean-force miss,
+    ``k_roof ⟨u_low⟩``, that the pre-pass predicts. Without one the miss is only the mean of
+    the inertia and roof-damper forces over the section (their end values over its duration),
+    which met the tolerance in one passage in every shipped case without a roof spring
+    (annexB2, the GWML lines), so these run no pre-pass (on the 8-km line it cost 4 min 44 s
+    of 13 min 31 s for nothing, docs/benchmarks.md)."""
+    out = []
+    for p in scenario.operation.train:
+        spec = scenario.pantographs[p.pantograph]
+        out.append(
+            spec.transfer_function is not None
+            or float(pantograph_chain(spec).stiffness_N_m[-1]) > 0.0
+        )
+    return out
 
 
 def _prepass_forces(

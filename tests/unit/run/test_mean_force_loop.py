@@ -27,6 +27,7 @@ def offset(monkeypatch):
 
     monkeypatch.setattr(mean_force, "target_mean_forces_N", lambda sc: [143.0, 169.0])
     monkeypatch.setattr(mean_force, "mean_force_corrected", lambda sc: [True, True])
+    monkeypatch.setattr(mean_force, "roof_springs", lambda sc: [True, True])
     monkeypatch.setattr(mean_force, "simulate_scenario", simulate)
     monkeypatch.setattr(mean_force, "postprocess", post)
     return state
@@ -138,3 +139,26 @@ def test_a_predicted_miss_within_the_tolerance_changes_no_force(offset):
     run = mean_force.simulate_to_mean_force(PREP)
     assert offset["coarse"] == [[143.0, 169.0]] and offset["forces"] == [[143.0, 169.0]]
     assert run.passes == 1 and run.forces_N == [143.0, 169.0]
+
+
+def test_no_prepass_where_no_corrected_pantograph_has_a_roof_spring(offset, monkeypatch):
+    monkeypatch.setattr(mean_force, "roof_springs", lambda sc: [False, False])
+    run = mean_force.simulate_to_mean_force(PREP)
+    assert offset["coarse"] == [] and run.prepass_time_step_s is None and run.passes == 2
+    monkeypatch.setattr(mean_force, "roof_springs", lambda sc: [False, True])
+    monkeypatch.setattr(mean_force, "mean_force_corrected", lambda sc: [True, False])
+    mean_force.simulate_to_mean_force(PREP)
+    assert offset["coarse"] == []  # the pantograph with a spring is not corrected
+
+
+@pytest.mark.parametrize(
+    ("name", "springs"),
+    [("annexA_id1", [True, True]), ("annexA_id5", [True, True]), ("annexB2", [False, False])],
+)
+def test_roof_springs_of_the_shipped_pantographs(name, springs):
+    from ocl_sim.assess.inputs import load_scenario
+    from ocl_sim.paths import scenarios_dir
+
+    # AC 160 N/m and DC 1 N/m (Table A.5), B.2 0 N/m (Table B.45)
+    sc = load_scenario(scenarios_dir() / f"{name}.yaml").scenario
+    assert mean_force.roof_springs(sc) == springs
