@@ -79,6 +79,7 @@ class Progress:
         self.prefix = ""
         self.passes = 1
         self.offset, self.scale = 0.0, 1.0
+        self.in_prepass = False
         self.fraction = 0.0
         isatty = getattr(self.stream, "isatty", None)
         self.terminal = bool(isatty()) if callable(isatty) else False
@@ -119,9 +120,11 @@ class Progress:
         pre-pass, which takes the first :data:`PREPASS_SHARE` of the bar."""
         if n == 0:
             self.offset, self.scale, self.prefix = 0.0, PREPASS_SHARE, "pre-pass "
+            self.in_prepass = True
             return
-        if self.prefix == "pre-pass ":
+        if self.in_prepass:
             self.offset, self.scale = PREPASS_SHARE, 1.0 - PREPASS_SHARE
+            self.in_prepass = False
         self.passes = max(int(n), 1)
         self.prefix = f"pass {self.passes} " if self.passes > 1 else ""
         self.fraction = 0.0
