@@ -48,6 +48,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--duration-s", type=float, default=None, help="shorter run")
     parser.add_argument("--sections", type=int, default=None, help="first n tension lengths")
     parser.add_argument("--postprocess", action="store_true", help="clause-9 outputs too")
+    parser.add_argument(
+        "--method",
+        choices=("direct", "window"),
+        default=None,
+        help="solver.method (default: the scenario's)",
+    )
     args = parser.parse_args(argv)
 
     from dataclasses import replace
@@ -66,6 +72,8 @@ def main(argv: list[str] | None = None) -> int:
         sc = sc.model_copy(update={"catenary": cat})
     if args.sections is not None:
         sc = _first_sections(sc, args.sections, parser)
+    if args.method is not None:
+        sc = sc.model_copy(update={"solver": sc.solver.model_copy(update={"method": args.method})})
     prep = prepare(sc)
     if args.duration_s is not None:
         prep.plan = replace(prep.plan, duration_s=args.duration_s)
@@ -110,6 +118,7 @@ def main(argv: list[str] | None = None) -> int:
         "sections": args.sections,
         "line_km": round(_line_length_m(sc) / 1e3, 3),
         "post_s": post_s,
+        "method": prep.settings.method,
     }
     if not args.json:
         for k, v in out.items():

@@ -30,7 +30,7 @@ def main() -> None:
     from ocl_sim.run.plan import pantograph_inputs
     from ocl_sim.run.prepare import prepare
     from ocl_sim.solve.dynamic import simulate
-    from ocl_sim.solve.line_system import _chainage_of_dofs
+    from ocl_sim.solve.line_system import chainage_of_dofs
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("scenario", help="name of a shipped scenario (scenarios/NAME.yaml)")
@@ -39,7 +39,7 @@ def main() -> None:
     sc = load_scenario(ROOT / "scenarios" / f"{args.scenario}.yaml").scenario
     prep = prepare(sc)
     eq, plan, dt = prep.equilibrium, prep.plan, prep.settings.time_step_s
-    x = _chainage_of_dofs(eq.model)
+    x = chainage_of_dofs(eq.model)
     x_dof = np.sort(x[eq.model.free_dofs], kind="stable")  # the solver's numbering
     lead0 = max(plan.x0_m)
 

@@ -11,7 +11,7 @@ plotting libraries it never uses.
 
 from collections.abc import Callable
 from pathlib import Path
-from typing import Annotated, NoReturn, TypeVar
+from typing import Annotated, Literal, NoReturn, TypeVar
 
 import typer
 
@@ -336,6 +336,10 @@ def certify(
             "the cases (6.3, docs/pantograph.md); repeatable."
         ),
     ] = None,
+    method: Annotated[
+        Literal["direct", "window"] | None,
+        typer.Option(help="solver.method of every dynamic case (default: each scenario's own)."),
+    ] = None,
 ) -> None:
     """Validation certificate (Figure 1): pantograph models against rig curves (6.3), static
     checks (7.3), desktop assessment (11) and line-test validation (10), run in parallel.
@@ -347,7 +351,8 @@ def certify(
     """
     from ocl_sim.batch.certify import write_certificate
 
-    cert = _call(write_certificate, scenarios or None, output, jobs, typer.echo, pantograph or ())
+    args = (scenarios or None, output, jobs, typer.echo, pantograph or (), method)
+    cert = _call(write_certificate, *args)
     n_pass = sum(1 for c in cert["cases"] if c["passed"])
     typer.echo(
         f"certificate: {cert['verdict'].upper()} ({n_pass}/{len(cert['cases'])} cases passed)"

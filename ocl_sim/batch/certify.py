@@ -26,7 +26,7 @@ import json
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import as_completed
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -118,12 +118,16 @@ class Case:
         Estimated work of a dynamic run, DOFs × time steps
         (:func:`~ocl_sim.assess.memory.memory_estimate`; 0 for a static case): the pool takes
         the heaviest first.
+    method
+        ``solver.method`` for the dynamic run (``ocl certify --method``), or ``None``: the
+        scenario's own.
     """
 
     id: str
     kind: str
     path: str
     cost: float = 0.0
+    method: str | None = None
 
 
 def default_scenarios() -> list[Path]:
@@ -132,9 +136,10 @@ def default_scenarios() -> list[Path]:
     return [root / f"{name}.yaml" for name in SUITE]
 
 
-def plan_cases(paths: Sequence[Path]) -> list[Case]:
+def plan_cases(paths: Sequence[Path], method: str | None = None) -> list[Case]:
     """The cases of some scenario files: a static check where the scenario names a table
-    (one per distinct table and line), and a dynamic run of each.
+    (one per distinct table and line), and a dynamic run of each (with ``solver.method``
+    ``method`` where given).
 
     Raises
     ------
@@ -158,7 +163,8 @@ def plan_cases(paths: Sequence[Path]) -> list[Case]:
         kind = sc.validation.dynamic.kind
         kind = kind if kind in ("reference_model", "line_test") else "other"
         est = memory_estimate(sc)
-        cases.append(Case(sc.name, kind, str(Path(path)), float(est.n_dof) * est.n_steps))
+        cost = float(est.n_dof) * est.n_steps
+        cases.append(Case(sc.name, kind, str(Path(path)), cost, method))
     ids = [c.id for c in cases]
     dupes = sorted({i for i in ids if ids.count(i) > 1})
     if dupes:
@@ -189,6 +195,10 @@ def run_case(case: Case, output_dir: str) -> dict[str, Any]:
     }
     try:
         loaded = load_scenario(case.path)
+        if case.method is not None and case.kind != "static":
+            solver = loaded.scenario.solver.model_copy(update={"method": case.method})
+            sc = loaded.scenario.model_copy(update={"solver": solver})
+            loaded = replace(loaded, scenario=sc)
         sc = loaded.scenario
         entry["scenario"] = sc.name
         entry["description"] = sc.description or ""
@@ -235,6 +245,7 @@ def write_certificate(
     jobs: int | None = None,
     echo: Callable[[str], None] | None = None,
     pantographs: Sequence[str] = (),
+    method: str | None = None,
 ) -> dict[str, Any]:
     """Run the cases of ``paths`` (default: :data:`SUITE`) and write the certificate.
 
@@ -253,6 +264,9 @@ def write_certificate(
     pantographs
         ``PANTO.yaml=RIG.csv[@MEAN_FORCE_N]`` texts (``--pantograph``): rig curves of the
         cases' pantograph models, compared first (6.3); read and matched before any case runs.
+    method
+        ``solver.method`` of every dynamic case (``direct``, ``window``), or ``None``: each
+        scenario's own (``certificate.json`` ``solver_method``).
 
     Returns
     -------
@@ -260,7 +274,7 @@ def write_certificate(
         The certificate (``certificate.json``).
     """
     files = list(paths) if paths else default_scenarios()
-    cases = plan_cases(files)
+    cases = plan_cases(files, method)
     rigs = load_rig_inputs(pantographs)  # bad input: exit 2 before anything runs
     used = used_pantographs(files)
     match_rig_inputs(rigs, used)
@@ -314,6 +328,7 @@ def write_certificate(
         "date": now_utc(),
         "machine": machine_identity(),
         "jobs": n,
+        "solver_method": method,
         "wall_time_s": time.perf_counter() - t0,
         "process": [pantograph_process_step(panto), *process_section(entries, STAGES)],
         "pantographs": panto,

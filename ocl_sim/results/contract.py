@@ -69,6 +69,11 @@ class SolverSettings(ContractModel):
     """HHT-α parameter used (0 for Newmark) [-]."""
     rayleigh_on: Literal["wires", "wires_and_droppers", "line"]
     """Matrices carrying the Rayleigh damping term."""
+    method: Literal["direct", "window"] = "direct"
+    """Integration method: the whole line (the reference) or a window around the train
+    (summaries written before it existed: direct)."""
+    window: dict[str, Finite] | None = None
+    """The window's lengths [m] and damping [1/s] (``method: window`` only)."""
 
 
 class RunInfo(ContractModel):

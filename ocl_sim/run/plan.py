@@ -27,8 +27,9 @@ from ocl_sim.model.model import Model
 from ocl_sim.model.pantograph import pantograph_chain, pantograph_matrices, uplift_force_for_mean
 from ocl_sim.post.filters import TAIL_S, settling_steps
 from ocl_sim.run.geometry import analysis_section_m, line_spans, longest_contact_element_m
-from ocl_sim.solve.settings import DynamicSettings, PantographInput
+from ocl_sim.solve.settings import DynamicSettings, PantographInput, WindowSettings
 from ocl_sim.spec.scenario import Scenario
+from ocl_sim.spec.solver import WindowSpec
 
 __all__ = [
     "ADVISORY_RUN_IN_SPANS",
@@ -315,6 +316,8 @@ def dynamic_settings(scenario: Scenario, **overrides: Any) -> DynamicSettings:
         rayleigh_beta_s=s.damping.beta_s,
         hht_alpha=s.hht_alpha if s.integrator == "hht" else 0.0,
         rayleigh_on=s.rayleigh_on,
+        method=s.method or "direct",
+        window=WindowSettings(**(s.window or WindowSpec()).model_dump()),
     )
     kw.update(overrides)
     return DynamicSettings(**kw)

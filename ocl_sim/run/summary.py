@@ -6,6 +6,7 @@ the clause-9 results, the checks and the result sanity check; it computes nothin
 
 from __future__ import annotations
 
+from dataclasses import asdict
 from typing import Any
 
 import numpy as np
@@ -75,6 +76,8 @@ def solver_summary(prep: Prepared) -> SolverSettings:
         contact_stiffness_N_m=float(s.contact_stiffness_N_m),
         hht_alpha=float(s.hht_alpha),
         rayleigh_on=s.rayleigh_on,
+        method=s.method,
+        window=asdict(s.window) if s.method == "window" else None,
     )
 
 

@@ -71,7 +71,7 @@ from ocl_sim.errors import SolverError
 from ocl_sim.model.model import Model
 from ocl_sim.results.timeseries import TimeSeries
 from ocl_sim.solve.banded import BandedCholesky, ColumnCache
-from ocl_sim.solve.contact import ContactTrack, contact_track
+from ocl_sim.solve.contact import contact_track
 from ocl_sim.solve.line_system import (
     LineSystem,
     PantographStack,
@@ -80,8 +80,10 @@ from ocl_sim.solve.line_system import (
 )
 from ocl_sim.solve.recording import Point, Recorder
 from ocl_sim.solve.settings import DynamicSettings, HHTCoefficients, PantographInput
+from ocl_sim.solve.start import checked_start
 from ocl_sim.solve.step_state import StepConstants, StepState
 from ocl_sim.solve.stepper import advance
+from ocl_sim.solve.window import WindowRun
 
 __all__ = ["DIVERGENCE_M", "Simulation", "simulate", "step_times_s"]
 
@@ -110,7 +112,11 @@ class Simulation:
     slack_droppers
         Number of slack droppers at each step.
     line, factor
-        The line system and its factorised effective matrix (``keep_system=True`` only).
+        The line system and its factorised effective matrix (``keep_system=True`` only; the
+        last window's factor with ``solver.method`` window).
+    windows
+        Positions of the window the run took (``solver.method`` window; 1 for the direct
+        method: the whole line).
     """
 
     series: TimeSeries
@@ -124,6 +130,7 @@ class Simulation:
     slack_droppers: NDArray[np.intp] | None = None
     line: LineSystem | None = None
     factor: BandedCholesky | None = None
+    windows: int = 1
 
 
 def step_times_s(duration_s: float, time_step_s: float) -> NDArray[np.float64]:
@@ -131,68 +138,6 @@ def step_times_s(duration_s: float, time_step_s: float) -> NDArray[np.float64]:
     :func:`simulate`'s ``extra_head_force_N`` and of its time histories."""
     n_steps = int(np.ceil(duration_s / time_step_s - 1e-9))
     return np.arange(n_steps + 1) * time_step_s
-
-
-def _static_start(
-    line: LineSystem,
-    eq_R: NDArray[np.float64],
-    track: ContactTrack,
-    pant: PantographStack,
-    kc: float,
-    F_head: NDArray[np.float64],
-) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray, NDArray]:
-    """Static state with the pantographs raised at standstill under the head forces ``F_head``."""
-    factor = BandedCholesky(line.K)
-    cache = ColumnCache(factor, capacity=64, half_width=factor.n)
-    aset = line_active_set(cache, line, eq_R, kc, 1.0)
-    u0 = np.zeros(line.n + 1)
-    offset = -np.nan_to_num(track.static_height_m[0])
-    f_rest = slack_at_rest_load(line, eq_R)
-    if f_rest is not None:
-        u0[: line.n] = factor.solve(f_rest[: line.n])
-        offset -= np.einsum("qk,qk->q", track.shape[0], u0[track.dofs[0]])
-    u, F, active, slack, H, _, _ = aset.solve(
-        u0,
-        track.valid[0],
-        track.dofs[0],
-        track.shape[0],
-        offset,
-        track.pair_pantograph,
-        track.valid[0].copy(),
-        np.flatnonzero(aset.can_slack & (eq_R < 0.0)),  # slack at rest
-        None,
-        F_head,
-    )
-    return u, F, H, active, slack
-
-
-def _checked_start(
-    line: LineSystem, R, track: ContactTrack, pant: PantographStack, kc: float, F_head
-):
-    """:func:`_static_start` with the head forces ``F_head``; every pantograph must touch."""
-    n_p = int(pant.heads.size)
-    pair_pant = track.pair_pantograph
-    touching = np.bincount(pair_pant, weights=track.valid[0], minlength=n_p)
-    if np.any(touching == 0):
-        bad = (np.flatnonzero(touching == 0) + 1).tolist()
-        raise SolverError(
-            f"pantograph(s) {bad} touch no contact wire at the start; "
-            "move operation.start_chainage_m onto the line"
-        )
-    try:
-        u, F, H0, active, slack = _static_start(line, R, track, pant, kc, F_head)
-    except np.linalg.LinAlgError as exc:
-        raise SolverError(
-            "the line's stiffness is singular: some part of a wire is not held by a dropper, "
-            "support or anchor"
-        ) from exc
-    if not np.all(np.isfinite(u)) or np.any(F.sum() <= 0.0):
-        raise SolverError("no static contact at the start positions; check the pantograph start")
-    Fp_start = np.bincount(pair_pant, weights=F, minlength=n_p)
-    if np.any(Fp_start <= 0.0):
-        bad = np.flatnonzero(Fp_start <= 0.0) + 1
-        raise SolverError(f"pantograph(s) {bad.tolist()} touch no contact wire at the start")
-    return u, F, H0, active, slack, Fp_start
 
 
 def _extra_head_force(extra, n_t: int, n_p: int) -> NDArray[np.float64] | None:
@@ -217,6 +162,18 @@ def _factorise(A) -> BandedCholesky:
         ) from exc
 
 
+def _checkpoint(s: StepState, t_s: float, done: float, progress) -> None:
+    """Stop on divergence (a NaN or a displacement over :data:`DIVERGENCE_M`); report."""
+    if not (np.isfinite(s.u[::97]).all() and np.all(np.abs(s.z) < DIVERGENCE_M)):
+        raise SolverError(
+            f"the solution diverged at t = {t_s:.3f} s (a NaN or a displacement over "
+            f"{DIVERGENCE_M} m); reduce solver.time_step_s or the contact stiffness, "
+            "or check the pantograph data"
+        )
+    if progress is not None:
+        progress(done)
+
+
 def _time_loop(
     c: StepConstants,
     s: StepState,
@@ -233,14 +190,38 @@ def _time_loop(
         if monitor is not None:
             monitor(i, s.u, s.v, s.z, s.zv, s.F, s.prev_dofs, c.w * s.prev_coef)
         if i % report_every == 0:
-            if not (np.isfinite(s.u[::97]).all() and np.all(np.abs(s.z) < DIVERGENCE_M)):
-                raise SolverError(
-                    f"the solution diverged at t = {t[i]:.3f} s (a NaN or a displacement over "
-                    f"{DIVERGENCE_M} m); reduce solver.time_step_s or the contact stiffness, "
-                    "or check the pantograph data"
-                )
-            if progress is not None:
-                progress(i / n_steps)
+            _checkpoint(s, t[i], i / n_steps, progress)
+
+
+def _window_loop(
+    run: WindowRun,
+    s: StepState,
+    u_rec: NDArray[np.float64],
+    rec: Recorder,
+    t: NDArray[np.float64],
+    xs: NDArray[np.float64],
+    progress: Callable[[float], None] | None,
+) -> StepState:
+    """The time loop on the moving window (:mod:`ocl_sim.solve.window`); ``u_rec`` the whole
+    line's displacement the recorder reads (the window's part updated each step, the DOFs the
+    window has left at rest)."""
+    n_steps = t.size - 1
+    report_every = max(1, n_steps // 100)
+    lo = run.window.lo
+    for i in range(1, n_steps + 1):
+        win = run.window
+        if xs[i].max() > win.front_m:
+            s = run.move(s, float(xs[i - 1].min()), float(xs[i - 1].max()))
+            win = run.window
+            u_rec[lo : win.lo] = 0.0
+            lo = win.lo
+        advance(win.const, s, i)
+        u_rec[win.lo : win.hi] = s.u
+        rec.record(i, u_rec, s.F, s.z, s.slack.size)
+        if i % report_every == 0:
+            _checkpoint(s, t[i], i / n_steps, progress)
+    run.finish()
+    return s
 
 
 def simulate(
@@ -350,41 +331,52 @@ def simulate(
     track = contact_track(model, static_w_m, xs, line.index, line.ground)
     kc = settings.contact_stiffness_N_m
     R = np.asarray(dropper_tension_N, dtype=float)
-    u, F, H0, active, slack, Fp_start = _checked_start(line, R, track, pant, kc, F_head)
-
-    t_fac = _time.perf_counter()
-    factor = _factorise(coef.effective(line.M, line.C, line.K))
-    factorise_s = _time.perf_counter() - t_fac
-    aset = line_active_set(ColumnCache(factor, capacity=4096), line, R, kc, coef.w)
-    f_rest = slack_at_rest_load(line, R)
-    u_rest = None if f_rest is None else factor.solve(f_rest[: line.n])
-    const = StepConstants.build(
-        coef,
-        line,
-        pant,
-        track,
-        factor,
-        aset,
-        u_rest,
-        H0,
-        with_velocity=monitor is not None,
-        head_extra=extra,
-    )
-    state = StepState.start(const, u, F, active, slack, Fp_start)
+    u, F, H0, active, slack, Fp_start = checked_start(line, R, track, pant, kc, F_head)
 
     history = (history_window_m, history_margin_steps)
     rec = Recorder(
         line, track, pant.n, n_steps, support_points, probes, section_m, record_droppers, history
     )
-    rec.record(0, u, F, state.z, slack.size)
-
-    t_loop = _time.perf_counter()
+    rec.record(0, u, F, np.zeros(pant.n), slack.size)
     # One BLAS thread for the loop: its vectors (tens of thousands of entries) and banded
     # back-substitutions are too small to share between threads, and on a machine with other
     # work the threads' waiting made each step 6x slower (docs/benchmarks.md, issue 19).
-    with threadpool_limits(limits=1, user_api="blas"):
-        _time_loop(const, state, rec, t, progress, monitor)
-    loop_s = _time.perf_counter() - t_loop
+    if settings.method == "window":
+        if monitor is not None:
+            raise ValueError("a monitor needs solver.method 'direct' (the whole line's state)")
+        run = WindowRun(coef, line, pant, track, R, kc, H0, False, extra, settings.window)
+        state = run.start(u, F, active, slack, Fp_start, xs[0].min(), xs[0].max())
+        t_loop = _time.perf_counter()
+        with threadpool_limits(limits=1, user_api="blas"):
+            _window_loop(run, state, u.copy(), rec, t, xs, progress)
+        loop_s = _time.perf_counter() - t_loop
+        factorise_s, columns, iterations = run.factorise_s, run.columns_computed, run.iterations
+        factor, windows = run.window.const.factor, run.moves + 1
+    else:
+        t_fac = _time.perf_counter()
+        factor = _factorise(coef.effective(line.M, line.C, line.K))
+        factorise_s = _time.perf_counter() - t_fac
+        aset = line_active_set(ColumnCache(factor, capacity=4096), line, R, kc, coef.w)
+        f_rest = slack_at_rest_load(line, R)
+        u_rest = None if f_rest is None else factor.solve(f_rest[: line.n])
+        const = StepConstants.build(
+            coef,
+            line,
+            pant,
+            track,
+            factor,
+            aset,
+            u_rest,
+            H0,
+            with_velocity=monitor is not None,
+            head_extra=extra,
+        )
+        state = StepState.start(const, u, F, active, slack, Fp_start)
+        t_loop = _time.perf_counter()
+        with threadpool_limits(limits=1, user_api="blas"):
+            _time_loop(const, state, rec, t, progress, monitor)
+        loop_s = _time.perf_counter() - t_loop
+        columns, iterations, windows = aset.cache.computed, aset.iterations, 1
     return Simulation(
         series=rec.series(model, pantographs, pant, H0, t, xs, R, steady_arm_force_N),
         n_dof=line.n + pant.n,
@@ -392,9 +384,10 @@ def simulate(
         wall_s=_time.perf_counter() - t_wall,
         loop_s=loop_s,
         factorise_s=factorise_s,
-        columns_computed=aset.cache.computed,
-        active_set_iterations=aset.iterations,
+        columns_computed=columns,
+        active_set_iterations=iterations,
         slack_droppers=rec.n_slack,
         line=line if keep_system else None,
         factor=factor if keep_system else None,
+        windows=windows,
     )

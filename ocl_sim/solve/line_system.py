@@ -26,7 +26,13 @@ from ocl_sim.solve.chain import ChainElements
 from ocl_sim.solve.equilibrium import slack_at_rest_force_N
 from ocl_sim.solve.settings import DynamicSettings, PantographInput
 
-__all__ = ["LineSystem", "PantographStack", "line_active_set", "slack_at_rest_load"]
+__all__ = [
+    "LineSystem",
+    "PantographStack",
+    "chainage_of_dofs",
+    "line_active_set",
+    "slack_at_rest_load",
+]
 
 
 def _wire_mass_matrix(model: Model) -> sp.csr_matrix:
@@ -47,7 +53,8 @@ def _wire_mass_matrix(model: Model) -> sp.csr_matrix:
     )
 
 
-def _chainage_of_dofs(model: Model) -> NDArray[np.float64]:
+def chainage_of_dofs(model: Model) -> NDArray[np.float64]:
+    """Chainage [m] of every global DOF of the model's wires (0 for the others)."""
     x = np.zeros(model.n_dof)
     for w in model.wires:
         x[w.dof_w] = w.x_m
@@ -95,7 +102,7 @@ class LineSystem:
     def build(cls, model: Model, settings: DynamicSettings) -> LineSystem:
         """Assemble ``M``, ``C``, ``K`` on the free DOFs, numbered by chainage."""
         free = model.free_dofs
-        x = _chainage_of_dofs(model)
+        x = chainage_of_dofs(model)
         perm = free[np.argsort(x[free], kind="stable")]
         index = np.full(model.n_dof, perm.size, dtype=np.intp)
         index[perm] = np.arange(perm.size)

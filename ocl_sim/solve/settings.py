@@ -13,10 +13,55 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["RAYLEIGH_ON", "DynamicSettings", "HHTCoefficients", "PantographInput"]
+__all__ = [
+    "METHODS",
+    "RAYLEIGH_ON",
+    "DynamicSettings",
+    "HHTCoefficients",
+    "PantographInput",
+    "WindowSettings",
+]
 
 #: Which stiffness the β-term of the Rayleigh damping multiplies.
 RAYLEIGH_ON = ("wires", "wires_and_droppers", "line")
+
+#: Integration methods: the whole line each step (the reference), or a window that follows
+#: the train (:mod:`ocl_sim.solve.window`).
+METHODS = ("direct", "window")
+
+
+@dataclass(frozen=True)
+class WindowSettings:
+    """The part of the line a windowed run integrates (:mod:`ocl_sim.solve.window`).
+
+    Attributes
+    ----------
+    ahead_m
+        Line kept beyond the leading pantograph before the front absorbing zone [m], at the
+        least; the window's ends are held at rest.
+    behind_m
+        Line kept behind the trailing pantograph before the absorbing zone [m].
+    sponge_m
+        Length of the absorbing zone at each end of the window [m].
+    sponge_damping_per_s
+        Mass-proportional damping at the window's ends [1/s]; it grows with the square of the
+        depth into the absorbing zone, from 0 at its inner edge.
+    chunk_m
+        Distance the window moves at a time [m]: its front lies ``ahead_m`` to
+        ``ahead_m + chunk_m`` beyond the leading pantograph.
+    """
+
+    ahead_m: float = 400.0
+    behind_m: float = 200.0
+    sponge_m: float = 600.0
+    sponge_damping_per_s: float = 3.3
+    chunk_m: float = 50.0
+
+    def __post_init__(self) -> None:
+        if min(self.ahead_m, self.behind_m, self.chunk_m) <= 0.0:
+            raise ValueError("window lengths ahead_m, behind_m and chunk_m must be positive")
+        if self.sponge_m < 0.0 or self.sponge_damping_per_s < 0.0:
+            raise ValueError("sponge_m and sponge_damping_per_s must not be negative")
 
 
 @dataclass(frozen=True)
@@ -35,6 +80,11 @@ class DynamicSettings:
         HHT-α parameter in ``[−1/3, 0]``; 0 is Newmark average acceleration.
     rayleigh_on
         ``"wires"`` (A.2.1, default) or ``"wires_and_droppers"``.
+    method
+        ``"direct"``: the whole line every step (the reference method); ``"window"``: the
+        part of the line around the train (:class:`WindowSettings`).
+    window
+        The window of ``method="window"``.
     """
 
     time_step_s: float
@@ -43,8 +93,12 @@ class DynamicSettings:
     rayleigh_beta_s: float
     hht_alpha: float = 0.0
     rayleigh_on: str = "wires"
+    method: str = "direct"
+    window: WindowSettings = WindowSettings()
 
     def __post_init__(self) -> None:
+        if self.method not in METHODS:
+            raise ValueError(f"method must be one of {METHODS}")
         if not -1.0 / 3.0 <= self.hht_alpha <= 0.0:
             raise ValueError("hht_alpha must lie in [-1/3, 0]")
         if self.rayleigh_on not in RAYLEIGH_ON:

@@ -14,12 +14,37 @@ class RayleighDampingSpec(StrictModel):
     beta_s: NonNegativeFloat
 
 
+class WindowSpec(StrictModel):
+    """The window of ``method: window``: the part of the line integrated around the train
+    (``ocl_sim.solve.window``; docs/dynamic.md, "The window method")."""
+
+    ahead_m: PositiveFloat = 400.0
+    """Line kept beyond the leading pantograph before the front absorbing zone [m], at the
+    least; the line beyond the window's ends is held at rest."""
+    behind_m: PositiveFloat = 200.0
+    """Line kept behind the trailing pantograph before the absorbing zone [m]."""
+    sponge_m: NonNegativeFloat = 600.0
+    """Length of the absorbing zone at each end of the window [m]."""
+    sponge_damping_per_s: NonNegativeFloat = 3.3
+    """Mass-proportional damping at the window's ends [1/s] (growing with the square of the
+    depth into the absorbing zone)."""
+    chunk_m: PositiveFloat = 50.0
+    """Distance the window moves at a time [m]."""
+
+
 class SolverSpec(StrictModel):
     """Numerical settings of the finite-element model and the time integration."""
 
     element_length_m: PositiveFloat = 0.5
     """Largest wire element length [m]."""
     time_step_s: PositiveFloat = 1.0e-3
+    method: Literal["direct", "window"] | None = None
+    """``direct`` (absent: the default): the whole line every step, the reference method;
+    ``window``: the line around the train only — a cost per step independent of the line's
+    length, within the accuracy measured in docs/dynamic.md "The window method". Absent
+    fields are left out of the resolved scenario, so that the input hashes stay as they were."""
+    window: WindowSpec | None = None
+    """The window of ``method: window`` (absent: its defaults)."""
     integrator: Literal["newmark", "hht"] = "newmark"
     """Newmark average acceleration, or HHT-α."""
     hht_alpha: Annotated[float, Field(ge=-1.0 / 3.0, le=0.0)] = 0.0

@@ -1,0 +1,48 @@
+"""How far a certify run's clause-9 values lie from the pinned reference (issue 19, item 2).
+
+    ocl certify -o CERT_DIR -j 2 --method window
+    python benchmarks/method_accuracy.py CERT_DIR [--json]
+
+Prints, per dynamic case and pantograph, the largest departure of each class of value over its
+tolerance (:mod:`ocl_sim.batch.method_accuracy`; below 1 is within it), and the pass counts of
+the run beside the reference's. ``tests/integration/test_window_accuracy.py`` asserts the same.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("cert_dir", type=Path)
+    parser.add_argument("--json", action="store_true")
+    args = parser.parse_args(argv)
+    from ocl_sim.batch.method_accuracy import CLASSES, departures
+    from ocl_sim.batch.reference import extract, reference_path
+
+    ref = json.loads(reference_path().read_text(encoding="utf-8"))
+    cur = extract(args.cert_dir)
+    rows = departures(ref, cur)
+    worst = max((r[n][0] for r in rows if not r.get("missing") for n in CLASSES), default=0.0)
+    if args.json:
+        print(json.dumps({"rows": rows, "worst": worst, "counts": cur["counts"]}))
+        return 0
+    print(f"{'case':14s} P  " + "  ".join(f"{n:>30s}" for n in CLASSES))
+    for row in rows:
+        if row.get("missing"):
+            print(f"{row['case']:14s} -  missing from the run")
+            continue
+        cells = "  ".join(f"{row[n][0]:6.2f} {row[n][1][:23]:>23s}" for n in CLASSES)
+        print(f"{row['case']:14s} {row['pantograph']}  {cells}")
+    print(f"worst departure / tolerance: {worst:.2f}")
+    print("counts (this run):", json.dumps(cur["counts"]))
+    print("counts (reference):", json.dumps(ref["counts"]))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,301 @@
+"""The window method (``solver.method: window``): integrate only the line around the train.
+
+Why
+---
+One step's response to a load on the line is local, and so is what the pantographs feel over
+a passage: the line ahead of the train is at rest until the waves the pantographs send forward
+(at the wave speed ``c`` minus the train's speed ``v`` relative to them) reach it, and the waves
+sent backwards leave the train at ``c + v``. The direct method nevertheless integrates the
+whole line every step, so that its cost per step grows with the line's length.
+
+What
+----
+The time loop of :mod:`ocl_sim.solve.dynamic` on the DOFs of a chainage window
+``[x_rear − behind − sponge, x_front + ahead + chunk + sponge]`` (``x_rear``, ``x_front`` the
+trailing and the leading contact point), the DOFs outside held at rest (the static
+equilibrium):
+
+* at each end an **absorbing zone** of length ``sponge_m``: a mass-proportional damping
+  ``σ(ξ) m`` on each DOF (``m`` its mass-matrix diagonal), growing as ``σ_max ξ²`` with the
+  depth ``ξ ∈ [0, 1]`` into the zone, so that the waves leaving the train die out before the
+  window's end instead of being reflected towards it (a wave reflected at the rear would
+  catch the trailing pantograph at ``c − v``, one reflected at the front meet the leading
+  one at ``c + v``). Where the window reaches the line's own end it has no zone there: the
+  end is integrated as it is, like the reference method does;
+* the leading pantograph stays at least ``ahead_m`` behind the front zone, the trailing one
+  ``behind_m`` ahead of the rear zone; what the pantographs send forward travels at
+  ``c − v`` relative to the train and is small that far ahead. DOFs that enter the window
+  enter at rest — where the previous window held them (no jump); DOFs that leave it leave
+  from the rear zone, nearly at rest, and are held at rest from then on;
+* every ``chunk_m`` of travel the window moves on: a new banded factor of its effective
+  matrix (``O(n_window·kd²)``), a new column cache and small system, and the state carried
+  over on the DOFs both windows share.
+
+Cost per step: ``O(n_window)``, independent of the line's length; the factorisations add
+``O(line length·kd²)`` for the whole run. What it costs in accuracy is measured against the
+reference method (``tests/integration/test_window_method.py``, docs/benchmarks.md).
+"""
+
+from __future__ import annotations
+
+import time as _time
+from dataclasses import dataclass, replace
+
+import numpy as np
+import scipy.sparse as sp
+from numpy.typing import NDArray
+
+from ocl_sim.solve.active_set import ActiveSet
+from ocl_sim.solve.banded import BandedCholesky, ColumnCache
+from ocl_sim.solve.contact import ContactTrack
+from ocl_sim.solve.line_system import (
+    LineSystem,
+    PantographStack,
+    chainage_of_dofs,
+    line_active_set,
+    slack_at_rest_load,
+)
+from ocl_sim.solve.settings import HHTCoefficients, WindowSettings
+from ocl_sim.solve.step_state import StepConstants, StepState
+
+__all__ = ["Window", "WindowRun", "sponge_damping_per_s", "window_range"]
+
+
+FloatArray = NDArray[np.float64]
+
+
+def sponge_damping_per_s(
+    x_m: FloatArray, ends_m: tuple[float | None, float | None], sponge_m: float, peak_per_s: float
+) -> FloatArray:
+    """Mass-proportional damping of the absorbing zones at chainages ``x_m`` [1/s].
+
+    ``σ_max ξ²`` with ``ξ ∈ [0, 1]`` the depth into a zone of length ``sponge_m`` inside each
+    end of ``ends_m = (rear, front)`` (1 at the end); an end given as ``None`` has no zone
+    (the line's own end lies in the window: it is integrated as it is).
+    """
+    x = np.asarray(x_m, dtype=float)
+    sigma = np.zeros_like(x)
+    if sponge_m <= 0.0 or peak_per_s <= 0.0:
+        return sigma
+    rear, front = ends_m
+    if rear is not None:
+        sigma += np.clip((rear + sponge_m - x) / sponge_m, 0.0, 1.0) ** 2
+    if front is not None:
+        sigma += np.clip((x - (front - sponge_m)) / sponge_m, 0.0, 1.0) ** 2
+    return peak_per_s * sigma
+
+
+def window_range(
+    x_dof_m: FloatArray, rear_m: float, front_m: float, ws: WindowSettings
+) -> tuple[int, int, tuple[float | None, float | None]]:
+    """Solver indices ``[lo, hi)`` of the window around pantographs between ``rear_m`` and
+    ``front_m`` (chainages of the trailing and leading contact points), and the chainages of
+    its ends that carry an absorbing zone (``None`` where the window reaches the line's end).
+
+    ``x_dof_m`` is the chainage of every solver index (ascending: the solver numbers by
+    chainage).
+    """
+    rear_end = rear_m - ws.behind_m - ws.sponge_m
+    front_end = front_m + ws.ahead_m + ws.chunk_m + ws.sponge_m
+    lo = int(np.searchsorted(x_dof_m, rear_end, side="left"))
+    hi = int(np.searchsorted(x_dof_m, front_end, side="right"))
+    n = x_dof_m.size
+    return lo, hi, (rear_end if lo > 0 else None, front_end if hi < n else None)
+
+
+def _submatrix(A: sp.csr_matrix, lo: int, hi: int) -> sp.csr_matrix:
+    return sp.csr_matrix(A[lo:hi, lo:hi])
+
+
+@dataclass(eq=False)
+class Window:
+    """One position of the window: its DOFs ``[lo, hi)`` of the line and what runs on them.
+
+    ``front_m`` is the chainage the leading contact point may reach before the window moves
+    on; ``const`` the step constants on the window's DOFs (local numbering: solver index −
+    ``lo``, ``hi − lo`` the ground).
+    """
+
+    lo: int
+    hi: int
+    front_m: float
+    const: StepConstants
+
+    @property
+    def n(self) -> int:
+        return self.hi - self.lo
+
+    def to_local(self, idx: NDArray[np.intp], ground: int) -> NDArray[np.intp]:
+        """Local indices of solver indices ``idx`` (``ground`` of the line → the window's)."""
+        idx = np.asarray(idx, dtype=np.intp)
+        inside = (idx >= self.lo) & (idx < self.hi) & (idx != ground)
+        return np.where(inside, idx - self.lo, self.n)
+
+
+class WindowRun:
+    """The windows of one run and the state carried from one to the next.
+
+    Parameters
+    ----------
+    coef, line, pant, track
+        The scheme, the whole line's system, the pantographs and the contact track (solver
+        numbering of the whole line).
+    R, kc
+        Static dropper tensions [N] and the contact's penalty stiffness [N/m].
+    H0
+        Absolute head heights at the static start [m].
+    with_velocity, head_extra
+        As for :meth:`StepConstants.build`.
+    ws
+        The window's settings.
+    """
+
+    def __init__(
+        self,
+        coef: HHTCoefficients,
+        line: LineSystem,
+        pant: PantographStack,
+        track: ContactTrack,
+        R: FloatArray,
+        kc: float,
+        H0: FloatArray,
+        with_velocity: bool,
+        head_extra: FloatArray | None,
+        ws: WindowSettings,
+    ) -> None:
+        self.coef, self.line, self.pant, self.track = coef, line, pant, track
+        self.R, self.kc, self.H0 = np.asarray(R, dtype=float), kc, H0
+        self.with_velocity, self.head_extra, self.ws = with_velocity, head_extra, ws
+        self.x_dof_m = chainage_of_dofs(line.model)[line.perm]
+        self.mass_diag = line.M.diagonal()
+        self.factorise_s = 0.0
+        self.columns_computed = 0
+        self.iterations = 0
+        self.moves = 0
+        self.sizes: list[int] = []
+        self.window: Window | None = None
+
+    def _line(self, lo: int, hi: int, ends_m: tuple[float | None, float | None]) -> LineSystem:
+        """The window's line system: sub-matrices, the absorbing zone in ``C``, dropper ends."""
+        line, ws = self.line, self.ws
+        n = hi - lo
+        sigma = sponge_damping_per_s(
+            self.x_dof_m[lo:hi], ends_m, ws.sponge_m, ws.sponge_damping_per_s
+        )
+        C = _submatrix(line.C, lo, hi)
+        if np.any(sigma):
+            C = sp.csr_matrix(C + sp.diags(sigma * self.mass_diag[lo:hi]))
+        index = line.index
+        local = np.where((index >= lo) & (index < hi), index - lo, n)
+        return LineSystem(
+            model=line.model,
+            perm=line.perm[lo:hi],
+            index=local,
+            M=_submatrix(line.M, lo, hi),
+            C=C,
+            K=_submatrix(line.K, lo, hi),
+            dropper_upper=local[line.model.droppers.upper_dof],
+            dropper_lower=local[line.model.droppers.lower_dof],
+        )
+
+    def _track(self, win: Window) -> ContactTrack:
+        return replace(
+            self.track, dofs=win.to_local(self.track.dofs, self.line.ground), ground=win.n
+        )
+
+    def open(self, rear_m: float, front_m: float) -> Window:
+        """The window for contact points between ``rear_m`` and ``front_m`` (and its step
+        constants)."""
+        lo, hi, ends = window_range(self.x_dof_m, rear_m, front_m, self.ws)
+        wline = self._line(lo, hi, ends)
+        t0 = _time.perf_counter()
+        factor = BandedCholesky(self.coef.effective(wline.M, wline.C, wline.K))
+        self.factorise_s += _time.perf_counter() - t0
+        R = self.R
+        outside = (wline.dropper_upper == wline.ground) & (wline.dropper_lower == wline.ground)
+        if np.any(outside & (R < 0.0)):
+            # a dropper wholly outside is at rest: never slack, whatever its rest state
+            R = np.where(outside, np.abs(R) + 1.0, R)
+        aset: ActiveSet = line_active_set(
+            ColumnCache(factor, capacity=4096), wline, R, self.kc, self.coef.w
+        )
+        f_rest = slack_at_rest_load(wline, R)
+        u_rest = None if f_rest is None else factor.solve(f_rest[: wline.n])
+        win = Window(lo=lo, hi=hi, front_m=front_m + self.ws.chunk_m, const=None)  # type: ignore[arg-type]
+        win.const = StepConstants.build(
+            self.coef,
+            wline,
+            self.pant,
+            self._track(win),
+            factor,
+            aset,
+            u_rest,
+            self.H0,
+            with_velocity=self.with_velocity,
+            head_extra=self.head_extra,
+        )
+        self.sizes.append(win.n)
+        return win
+
+    def _retire(self, win: Window) -> None:
+        self.columns_computed += win.const.cache.computed
+        self.iterations += win.const.aset.iterations
+
+    def start(
+        self,
+        u_full: FloatArray,
+        F: FloatArray,
+        active: NDArray[np.bool_],
+        slack: NDArray[np.intp],
+        Fp_start: FloatArray,
+        rear_m: float,
+        front_m: float,
+    ) -> StepState:
+        """The first window and the state at rest on it: the static start ``u_full`` of the
+        whole line (length ``n + 1``) on the window's DOFs, and its contact forces and sets."""
+        win = self.open(rear_m, front_m)
+        self.window = win
+        u = np.zeros(win.n + 1)
+        u[: win.n] = u_full[win.lo : win.hi]
+        return StepState.start(win.const, u, F, active, slack, Fp_start)
+
+    def move(self, s: StepState, rear_m: float, front_m: float) -> StepState:
+        """Move the window on for contact points between ``rear_m`` and ``front_m``; the
+        state on the DOFs both windows share is carried over, the others start at rest."""
+        old = self.window
+        assert old is not None
+        new = self.open(rear_m, front_m)
+        self._retire(old)
+        self.window = new
+        self.moves += 1
+        return self._carry(s, old.lo, old.hi, new)
+
+    def finish(self) -> None:
+        """Count the last window's columns and iterations."""
+        if self.window is not None:
+            self._retire(self.window)
+
+    def _carry(self, s: StepState, lo0: int, hi0: int, win: Window) -> StepState:
+        """``s`` on DOFs ``[lo0, hi0)`` → a state on ``win`` (zero where ``s`` had none)."""
+        c = win.const
+        n_old = hi0 - lo0
+        a, b = max(lo0, win.lo), min(hi0, win.hi)
+
+        def moved(x: FloatArray) -> FloatArray:
+            y = np.zeros(win.n)
+            if b > a:
+                y[a - win.lo : b - win.lo] = x[a - lo0 : b - lo0]
+            return y
+
+        u_full = np.zeros(win.n + 1)
+        u_full[: win.n] = moved(s.u)
+        new = StepState.start(c, u_full, s.F, s.active, s.slack, s.prev_Fp)
+        new.v[:] = moved(s.v)
+        new.a[:] = moved(s.a)
+        new.pM[:] = moved(s.pM)
+        new.pC[:] = moved(s.pC)
+        new.z, new.zv, new.za, new.f_int = s.z, s.zv, s.za, s.f_int
+        g = np.where(s.prev_dofs < n_old, s.prev_dofs + lo0, self.line.ground)
+        new.prev_dofs = win.to_local(g, self.line.ground)
+        new.prev_coef = s.prev_coef
+        return new

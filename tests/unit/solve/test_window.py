@@ -1,0 +1,40 @@
+"""The window's geometry: its DOF range and the absorbing zones (ocl_sim.solve.window)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from ocl_sim.solve.settings import WindowSettings
+from ocl_sim.solve.window import sponge_damping_per_s, window_range
+
+
+def test_the_damping_grows_with_the_square_of_the_depth_into_each_zone():
+    x = np.linspace(0.0, 1000.0, 1001)
+    s = sponge_damping_per_s(x, (0.0, 1000.0), 100.0, 4.0)
+    assert s[0] == 4.0 and s[-1] == 4.0
+    assert s[50] == pytest.approx(4.0 * 0.25) and s[950] == pytest.approx(4.0 * 0.25)
+    assert not s[100:901].any()
+    # an end at the line's own end has no zone; no zone at all without a length or damping
+    assert not sponge_damping_per_s(x, (None, 1000.0), 100.0, 4.0)[:900].any()
+    assert not sponge_damping_per_s(x, (0.0, 1000.0), 0.0, 4.0).any()
+    assert not sponge_damping_per_s(x, (0.0, 1000.0), 100.0, 0.0).any()
+
+
+def test_the_window_spans_the_train_with_its_margins_and_zones():
+    x = np.repeat(np.arange(0.0, 5000.0, 0.5), 4)  # 4 DOFs per chainage, sorted
+    ws = WindowSettings(ahead_m=400.0, behind_m=200.0, sponge_m=300.0, chunk_m=50.0)
+    lo, hi, ends = window_range(x, 2000.0, 2200.0, ws)
+    assert x[lo] == 2000.0 - 500.0 and x[lo - 1] < 1500.0
+    assert x[hi - 1] == 2200.0 + 750.0 and x[hi] > 2950.0
+    assert ends == (1500.0, 2950.0)
+    # reaching the line's ends: clipped, and no absorbing zone there
+    lo, hi, ends = window_range(x, 100.0, 4900.0, ws)
+    assert (lo, hi) == (0, x.size) and ends == (None, None)
+
+
+def test_window_lengths_must_be_positive():
+    with pytest.raises(ValueError):
+        WindowSettings(ahead_m=0.0)
+    with pytest.raises(ValueError):
+        WindowSettings(sponge_damping_per_s=-1.0)
