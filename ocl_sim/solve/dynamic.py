@@ -208,6 +208,7 @@ def _window_loop(
     n_steps = t.size - 1
     report_every = max(1, n_steps // 100)
     lo = run.window.lo
+    rec.section.moving_part(lo, run.window.hi)
     for i in range(1, n_steps + 1):
         win = run.window
         if xs[i].max() > win.front_m:
@@ -215,6 +216,7 @@ def _window_loop(
             win = run.window
             u_rec[lo : win.lo] = 0.0
             lo = win.lo
+            rec.section.moving_part(win.lo, win.hi)
         advance(win.const, s, i)
         u_rec[win.lo : win.hi] = s.u
         rec.record(i, u_rec, s.F, s.z, s.slack.size)

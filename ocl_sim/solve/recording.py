@@ -113,6 +113,33 @@ class SectionRecord:
         self.w_min = np.full(self.node_idx.size, np.inf)
         self.w_max = np.full(self.node_idx.size, -np.inf)
         self.step_min = np.zeros(self.node_idx.size, dtype=np.intp)
+        self._live: NDArray[np.intp] | None = None  # None: every node each step
+        self._whole_next = True
+
+    def moving_part(self, lo: int, hi: int) -> None:
+        """From the next step on, only the solver indices ``[lo, hi)`` move (a window,
+        ``ocl_sim.solve.window``): the envelope is updated there each step, and everywhere once,
+        at the next step, for the nodes that changed when the window moved (they keep that
+        value until it moves again: the same envelope as updating every node each step)."""
+        self._live = np.flatnonzero((self.node_idx >= lo) & (self.node_idx < hi))
+        self._whole_next = True
+
+    def _envelope(self, i: int, ue: NDArray) -> None:
+        live = None if self._whole_next else self._live
+        self._whole_next = False
+        if live is None:
+            w = ue[self.node_idx]
+            lower = w < self.w_min
+            self.w_min[lower] = w[lower]
+            self.step_min[lower] = i
+            np.maximum(self.w_max, w, out=self.w_max)
+            return
+        w = ue[self.node_idx[live]]
+        lower = w < self.w_min[live]
+        at = live[lower]
+        self.w_min[at] = w[lower]
+        self.step_min[at] = i
+        self.w_max[live] = np.maximum(self.w_max[live], w)
 
     def record(self, i: int, ue: NDArray) -> None:
         """Step ``i``: ``ue`` in solver numbering with the ground entry (0 for fixed DOFs)."""
@@ -123,11 +150,7 @@ class SectionRecord:
             rows = el.rows_at(i)
             el.put(i, rows, ue[self.d_up[rows]] - ue[self.d_low[rows]])
         if self.node_idx.size:
-            w = ue[self.node_idx]
-            lower = w < self.w_min
-            self.w_min[lower] = w[lower]
-            self.step_min[lower] = i
-            np.maximum(self.w_max, w, out=self.w_max)
+            self._envelope(i, ue)
 
 
 class Recorder:

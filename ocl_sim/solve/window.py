@@ -52,7 +52,6 @@ from ocl_sim.solve.line_system import (
     LineSystem,
     PantographStack,
     chainage_of_dofs,
-    line_active_set,
     slack_at_rest_load,
 )
 from ocl_sim.solve.settings import HHTCoefficients, WindowSettings
@@ -113,12 +112,14 @@ class Window:
 
     ``front_m`` is the chainage the leading contact point may reach before the window moves
     on; ``const`` the step constants on the window's DOFs (local numbering: solver index −
-    ``lo``, ``hi − lo`` the ground).
+    ``lo``, ``hi − lo`` the ground); ``droppers`` the line's droppers with an end in the
+    window (ascending), those of its small system (slack sets are positions in it).
     """
 
     lo: int
     hi: int
     front_m: float
+    droppers: NDArray[np.intp]
     const: StepConstants
 
     @property
@@ -130,6 +131,14 @@ class Window:
         idx = np.asarray(idx, dtype=np.intp)
         inside = (idx >= self.lo) & (idx < self.hi) & (idx != ground)
         return np.where(inside, idx - self.lo, self.n)
+
+    def slack_from(self, droppers: NDArray[np.intp]) -> NDArray[np.intp]:
+        """Positions in :attr:`droppers` of the line's droppers ``droppers`` (those not in the
+        window dropped: they leave it at rest)."""
+        pos = np.searchsorted(self.droppers, droppers)
+        ok = pos < self.droppers.size
+        ok[ok] = self.droppers[pos[ok]] == droppers[ok]
+        return pos[ok].astype(np.intp)
 
 
 class WindowRun:
@@ -212,16 +221,24 @@ class WindowRun:
         factor = BandedCholesky(self.coef.effective(wline.M, wline.C, wline.K))
         self.factorise_s += _time.perf_counter() - t0
         R = self.R
-        outside = (wline.dropper_upper == wline.ground) & (wline.dropper_lower == wline.ground)
-        if np.any(outside & (R < 0.0)):
-            # a dropper wholly outside is at rest: never slack, whatever its rest state
-            R = np.where(outside, np.abs(R) + 1.0, R)
-        aset: ActiveSet = line_active_set(
-            ColumnCache(factor, capacity=4096), wline, R, self.kc, self.coef.w
+        # the droppers with an end in the window: those wholly outside are at rest
+        ground = wline.ground
+        drops = np.flatnonzero((wline.dropper_upper != ground) | (wline.dropper_lower != ground))
+        d = self.line.model.droppers
+        aset = ActiveSet(
+            ColumnCache(factor, capacity=4096),
+            ground,
+            wline.dropper_upper[drops],
+            wline.dropper_lower[drops],
+            R[drops],
+            d.stiffness_tension_N_m[drops],
+            d.stiffness_compression_N_m[drops],
+            self.kc,
+            self.coef.w,
         )
         f_rest = slack_at_rest_load(wline, R)
         u_rest = None if f_rest is None else factor.solve(f_rest[: wline.n])
-        win = Window(lo=lo, hi=hi, front_m=front_m + self.ws.chunk_m, const=None)  # type: ignore[arg-type]
+        win = Window(lo=lo, hi=hi, front_m=front_m + self.ws.chunk_m, droppers=drops, const=None)  # type: ignore[arg-type]
         win.const = StepConstants.build(
             self.coef,
             wline,
@@ -257,7 +274,7 @@ class WindowRun:
         self.window = win
         u = np.zeros(win.n + 1)
         u[: win.n] = u_full[win.lo : win.hi]
-        return StepState.start(win.const, u, F, active, slack, Fp_start)
+        return StepState.start(win.const, u, F, active, win.slack_from(slack), Fp_start)
 
     def move(self, s: StepState, rear_m: float, front_m: float) -> StepState:
         """Move the window on for contact points between ``rear_m`` and ``front_m``; the
@@ -268,16 +285,17 @@ class WindowRun:
         self._retire(old)
         self.window = new
         self.moves += 1
-        return self._carry(s, old.lo, old.hi, new)
+        return self._carry(s, old, new)
 
     def finish(self) -> None:
         """Count the last window's columns and iterations."""
         if self.window is not None:
             self._retire(self.window)
 
-    def _carry(self, s: StepState, lo0: int, hi0: int, win: Window) -> StepState:
-        """``s`` on DOFs ``[lo0, hi0)`` → a state on ``win`` (zero where ``s`` had none)."""
+    def _carry(self, s: StepState, old: Window, win: Window) -> StepState:
+        """``s`` on ``old`` → a state on ``win`` (at rest where ``s`` had none)."""
         c = win.const
+        lo0, hi0 = old.lo, old.hi
         n_old = hi0 - lo0
         a, b = max(lo0, win.lo), min(hi0, win.hi)
 
@@ -289,7 +307,8 @@ class WindowRun:
 
         u_full = np.zeros(win.n + 1)
         u_full[: win.n] = moved(s.u)
-        new = StepState.start(c, u_full, s.F, s.active, s.slack, s.prev_Fp)
+        slack = win.slack_from(old.droppers[s.slack])
+        new = StepState.start(c, u_full, s.F, s.active, slack, s.prev_Fp)
         new.v[:] = moved(s.v)
         new.a[:] = moved(s.a)
         new.pM[:] = moved(s.pM)

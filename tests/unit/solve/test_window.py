@@ -38,3 +38,39 @@ def test_window_lengths_must_be_positive():
         WindowSettings(ahead_m=0.0)
     with pytest.raises(ValueError):
         WindowSettings(sponge_damping_per_s=-1.0)
+
+
+def test_the_envelope_over_the_moving_part_is_the_envelope_over_every_node(tmp_path):
+    from builders import short_scenario_text
+
+    from ocl_sim.assess.inputs import load_scenario
+    from ocl_sim.run.prepare import prepare
+    from ocl_sim.solve.line_system import LineSystem
+    from ocl_sim.solve.recording import SectionRecord
+
+    path = tmp_path / "s.yaml"
+    path.write_text(short_scenario_text("s", static=False), encoding="utf-8")
+    prep = prepare(load_scenario(path).scenario)
+    line = LineSystem.build(prep.equilibrium.model, prep.settings)
+    section = (0.0, 1e9)
+    every, part = (SectionRecord(line, section, 40) for _ in range(2))
+    rng = np.random.default_rng(0)
+    u = np.zeros(line.n + 1)
+    u[: line.n] = rng.standard_normal(line.n)
+    every.record(0, u)
+    part.record(0, u)
+    n = line.n
+    # the window moves on three times; outside it the values change only when it moves
+    for i, (lo, hi) in enumerate(
+        [(0, n // 2)] * 5 + [(n // 4, 3 * n // 4)] * 5 + [(n // 2, n)] * 5
+    ):
+        if i % 5 == 0:
+            part.moving_part(lo, hi)
+            u[:lo] = rng.standard_normal(lo) * 0.5  # what the window left (held from now on)
+        u[lo:hi] = rng.standard_normal(hi - lo)
+        every.record(i + 1, u)
+        part.record(i + 1, u)
+    assert every.node_idx.size > 100
+    assert np.array_equal(every.w_min, part.w_min)
+    assert np.array_equal(every.w_max, part.w_max)
+    assert np.array_equal(every.step_min, part.step_min)
