@@ -102,6 +102,13 @@ def window_range(
     return lo, hi, (rear_end if lo > 0 else None, front_end if hi < n else None)
 
 
+def _to_local(idx: NDArray[np.intp], lo: int, hi: int, ground: int) -> NDArray[np.intp]:
+    """Solver indices → indices in the window ``[lo, hi)``; outside, or ``ground``: ``hi − lo``."""
+    idx = np.asarray(idx, dtype=np.intp)
+    inside = (idx >= lo) & (idx < hi) & (idx != ground)
+    return np.where(inside, idx - lo, hi - lo)
+
+
 def _submatrix(A: sp.csr_matrix, lo: int, hi: int) -> sp.csr_matrix:
     return sp.csr_matrix(A[lo:hi, lo:hi])
 
@@ -128,9 +135,7 @@ class Window:
 
     def to_local(self, idx: NDArray[np.intp], ground: int) -> NDArray[np.intp]:
         """Local indices of solver indices ``idx`` (``ground`` of the line → the window's)."""
-        idx = np.asarray(idx, dtype=np.intp)
-        inside = (idx >= self.lo) & (idx < self.hi) & (idx != ground)
-        return np.where(inside, idx - self.lo, self.n)
+        return _to_local(idx, self.lo, self.hi, ground)
 
     def slack_from(self, droppers: NDArray[np.intp]) -> NDArray[np.intp]:
         """Positions in :attr:`droppers` of the line's droppers ``droppers`` (those not in the
@@ -181,7 +186,6 @@ class WindowRun:
         self.columns_computed = 0
         self.iterations = 0
         self.moves = 0
-        self.sizes: list[int] = []
         self.window: Window | None = None
 
     def _line(self, lo: int, hi: int, ends_m: tuple[float | None, float | None]) -> LineSystem:
@@ -207,10 +211,9 @@ class WindowRun:
             dropper_lower=local[line.model.droppers.lower_dof],
         )
 
-    def _track(self, win: Window) -> ContactTrack:
-        return replace(
-            self.track, dofs=win.to_local(self.track.dofs, self.line.ground), ground=win.n
-        )
+    def _track(self, lo: int, hi: int) -> ContactTrack:
+        dofs = _to_local(self.track.dofs, lo, hi, self.line.ground)
+        return replace(self.track, dofs=dofs, ground=hi - lo)
 
     def open(self, rear_m: float, front_m: float) -> Window:
         """The window for contact points between ``rear_m`` and ``front_m`` (and its step
@@ -238,12 +241,11 @@ class WindowRun:
         )
         f_rest = slack_at_rest_load(wline, R)
         u_rest = None if f_rest is None else factor.solve(f_rest[: wline.n])
-        win = Window(lo=lo, hi=hi, front_m=front_m + self.ws.chunk_m, droppers=drops, const=None)  # type: ignore[arg-type]
-        win.const = StepConstants.build(
+        const = StepConstants.build(
             self.coef,
             wline,
             self.pant,
-            self._track(win),
+            self._track(lo, hi),
             factor,
             aset,
             u_rest,
@@ -251,8 +253,7 @@ class WindowRun:
             with_velocity=self.with_velocity,
             head_extra=self.head_extra,
         )
-        self.sizes.append(win.n)
-        return win
+        return Window(lo, hi, front_m + self.ws.chunk_m, drops, const)
 
     def _retire(self, win: Window) -> None:
         self.columns_computed += win.const.cache.computed
