@@ -14,12 +14,15 @@ from __future__ import annotations
 
 import numpy as np
 
+from ocl_sim.solve.settings import WindowSettings
+
 __all__ = [
     "ADVISORY_FREQUENCY_HZ",
     "ADVISORY_PERIOD_ERROR",
     "ADVISORY_TRAVEL_PER_STEP_ELEMENTS",
     "discretisation_advisories",
     "period_error_coefficient",
+    "window_advisories",
 ]
 
 #: Travel of the contact point per time step above which a run gets an advisory [element
@@ -142,3 +145,34 @@ def discretisation_advisories(
             f"--check-convergence"
         )
     return tuple(out)
+
+
+def window_advisories(method: str, window: WindowSettings) -> tuple[str, ...]:
+    """An advisory for a window smaller than the one whose accuracy was measured.
+
+    ``solver.method: window`` with the defaults of :class:`~ocl_sim.solve.settings.
+    WindowSettings` reproduces the direct method's clause-9 values on all seven dynamic cases
+    of the validation suite within the tolerances of issue 19 (docs/dynamic.md "The window
+    method"); a shorter margin ahead or behind, a shorter absorbing zone, or a weaker one
+    (``sponge_damping_per_s · sponge_m``) was measured to depart more. The run still runs.
+    """
+    if method != "window":
+        return ()
+    d = WindowSettings()
+    short = [
+        f"{name} {getattr(window, name):g} < {getattr(d, name):g}"
+        for name in ("ahead_m", "behind_m", "sponge_m")
+        if getattr(window, name) < getattr(d, name)
+    ]
+    strength, strength_d = (w.sponge_damping_per_s * w.sponge_m for w in (window, d))
+    if strength < strength_d:
+        short.append(f"sponge_damping_per_s x sponge_m {strength:g} < {strength_d:g} m/s")
+    if not short:
+        return ()
+    return (
+        "solver.window smaller than the window whose accuracy was measured ("
+        + ", ".join(short)
+        + "; with the defaults every value of the validation suite is within issue 19's "
+        "tolerances of the direct method, docs/dynamic.md): compare one case with "
+        "solver.method direct",
+    )

@@ -18,7 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ocl_sim.assess.acceptance import acceptance_advisories
-from ocl_sim.assess.discretisation import discretisation_advisories
+from ocl_sim.assess.discretisation import discretisation_advisories, window_advisories
 from ocl_sim.assess.plausibility import plan_advisories
 from ocl_sim.assess.quantities import target_mean_forces_N
 from ocl_sim.errors import ModelError
@@ -204,6 +204,7 @@ def plan_run(model: Model, scenario: Scenario, settings: DynamicSettings | None 
     advisories += discretisation_advisories(
         v, s.time_step_s, longest_contact_element_m(model), s.hht_alpha
     )
+    advisories += window_advisories(s.method, s.window)
     advisories += plan_advisories(model, scenario)
     if scenario.validation.dynamic.kind == "acceptance":
         advisories += acceptance_advisories(scenario)

@@ -45,11 +45,15 @@ def _run(sc: Scenario, **overrides):
     return simulate_scenario(prep), prep
 
 
-def test_a_window_holding_the_whole_line_is_the_direct_method_to_the_bit(tmp_path) -> None:
+@pytest.mark.parametrize("hht_alpha", [0.0, -0.1])
+def test_a_window_holding_the_whole_line_is_the_direct_method_to_the_bit(
+    tmp_path, hht_alpha: float
+) -> None:
+    """Newmark carries the state in the predictor vectors, HHT-α in u, v, a: both lose nothing."""
     sc = _scenario(tmp_path, 16, [0.0, 65.0])
-    direct, _ = _run(sc, method="direct")
+    direct, _ = _run(sc, method="direct", hht_alpha=hht_alpha)
     whole = WindowSettings(ahead_m=1e4, behind_m=1e4, sponge_m=0.0, chunk_m=5.0)
-    win, _ = _run(sc, method="window", window=whole)
+    win, _ = _run(sc, method="window", window=whole, hht_alpha=hht_alpha)
     assert win.windows > 20  # it moved on, and carried the state every time
     a, b = direct.series, win.series
     assert np.array_equal(a.contact_force_N, b.contact_force_N)

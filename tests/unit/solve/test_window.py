@@ -74,3 +74,15 @@ def test_the_envelope_over_the_moving_part_is_the_envelope_over_every_node(tmp_p
     assert np.array_equal(every.w_min, part.w_min)
     assert np.array_equal(every.w_max, part.w_max)
     assert np.array_equal(every.step_min, part.step_min)
+
+
+def test_a_window_smaller_than_the_measured_one_gets_an_advisory():
+    from ocl_sim.assess.discretisation import window_advisories
+
+    assert window_advisories("window", WindowSettings()) == ()
+    assert window_advisories("direct", WindowSettings(ahead_m=10.0)) == ()
+    (line,) = window_advisories("window", WindowSettings(ahead_m=100.0, sponge_damping_per_s=1.0))
+    assert "ahead_m 100 < 400" in line and "sponge_damping_per_s x sponge_m 600" in line
+    assert "behind_m" not in line and "solver.method direct" in line
+    # longer and stronger than the defaults: nothing to say
+    assert window_advisories("window", WindowSettings(behind_m=500.0, sponge_m=900.0)) == ()
