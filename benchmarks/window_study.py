@@ -11,7 +11,8 @@ clause-9 values (``ocl_sim.run.postprocess``), compared with one passage of the 
   others at their defaults);
 * ``--extra-spans N``: the direct method on the uniform line with N more spans, N/2 at each end,
   the train started N/2 spans later (``operation.start_chainage_m``), so that its run-in and the
-  analysis section are the same and only the line's anchors are further away.
+  analysis section are the same and only the line's anchors are further away;
+* ``--time-step-s DT``: the direct method at the time step DT.
 
 Prints, per variant and pantograph, the values departing by more than 0.3 of issue 19's
 tolerances (:mod:`ocl_sim.batch.method_accuracy`) as ``key:departure/tolerance``, and the
@@ -86,6 +87,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("scenario", type=Path)
     parser.add_argument("--window", action="append", default=[], help="solver.window fields")
     parser.add_argument("--extra-spans", type=int, default=None)
+    parser.add_argument("--time-step-s", type=float, default=None)
     args = parser.parse_args(argv)
     from ocl_sim.assess.inputs import load_scenario
     from ocl_sim.solve.settings import WindowSettings
@@ -99,6 +101,9 @@ def main(argv: list[str] | None = None) -> int:
     if args.extra_spans:
         cur, wall = _passage(_longer(sc, args.extra_spans), method="direct")
         _report(f"direct, {args.extra_spans} more spans", ref, cur, wall)
+    if args.time_step_s:
+        cur, wall = _passage(sc, method="direct", time_step_s=args.time_step_s)
+        _report(f"direct, time step {args.time_step_s:g} s", ref, cur, wall)
     return 0
 
 
