@@ -44,7 +44,9 @@ line is factorised once (banded Cholesky, :mod:`ocl_sim.solve.banded`). Each ste
 3. Newmark update (for average acceleration the predictor vectors ``M``- and ``C``-parts recur
    directly, without velocity and acceleration vectors).
 
-One step is :func:`ocl_sim.solve.stepper.advance`, on the constants and state of
+With ``solver.method: window`` the same steps run on a window of the line that follows the
+train, with absorbing ends (:mod:`ocl_sim.solve.window`). One step is
+:func:`ocl_sim.solve.stepper.advance`, on the constants and state of
 :mod:`ocl_sim.solve.step_state`; the settings and inputs are in :mod:`ocl_sim.solve.settings`,
 the line's and the pantographs' matrices in :mod:`ocl_sim.solve.line_system`, what is kept of
 each step in :mod:`ocl_sim.solve.recording`.
