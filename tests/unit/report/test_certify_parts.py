@@ -247,3 +247,11 @@ def test_certificate_json_writes_non_finite_numbers_as_null():
     )
     assert json.loads(text) == {"a": None, "b": [1.5, 2, None], "c": {"d": 1}}
     assert text.endswith("}\n")
+
+
+def test_the_certificate_names_the_solver_method():
+    cases = [_case("annexB1", "line_test", True)]
+    own = render_certificate_html(_cert(cases))  # older certificates have no solver_method
+    assert "each scenario&#39;s own" in own or "each scenario's own" in own
+    window = render_certificate_html({**_cert(cases), "solver_method": "window"})
+    assert "window for every dynamic case" in window

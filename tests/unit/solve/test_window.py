@@ -86,3 +86,11 @@ def test_a_window_smaller_than_the_measured_one_gets_an_advisory():
     assert "behind_m" not in line and "solver.method direct" in line
     # longer and stronger than the defaults: nothing to say
     assert window_advisories("window", WindowSettings(behind_m=500.0, sponge_m=900.0)) == ()
+
+
+def test_the_scenario_s_window_defaults_are_the_solver_s():
+    from dataclasses import asdict
+
+    from ocl_sim.spec.solver import WindowSpec
+
+    assert WindowSpec().model_dump() == asdict(WindowSettings())
