@@ -28,12 +28,14 @@ equilibrium):
   enter at rest — where the previous window held them (no jump); DOFs that leave it leave
   from the rear zone, nearly at rest, and are held at rest from then on;
 * every ``chunk_m`` of travel the window moves on: a new banded factor of its effective
-  matrix (``O(n_window·kd²)``), a new column cache and small system, and the state carried
-  over on the DOFs both windows share.
+  matrix (``O(n_window·kd²)``), a new column cache and small system (the droppers with an end
+  in the window), and the state carried over on the DOFs both windows share.
 
 Cost per step: ``O(n_window)``, independent of the line's length; the factorisations add
 ``O(line length·kd²)`` for the whole run. What it costs in accuracy is measured against the
-reference method (``tests/integration/test_window_method.py``, docs/benchmarks.md).
+reference method: ``tests/integration/test_window_method.py`` (exactness of the carry,
+convergence in the window's size), ``tests/integration/test_window_accuracy.py`` (the seven
+validation cases), docs/dynamic.md "The window method".
 """
 
 from __future__ import annotations
