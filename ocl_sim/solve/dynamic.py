@@ -209,12 +209,13 @@ def _window_loop(
     window has left at rest)."""
     n_steps = t.size - 1
     report_every = max(1, n_steps // 100)
+    lead, rear = xs.max(axis=1).tolist(), xs.min(axis=1).tolist()
     lo = run.window.lo
     rec.section.moving_part(lo, run.window.hi)
     for i in range(1, n_steps + 1):
         win = run.window
-        if xs[i].max() > win.front_m:
-            s = run.move(s, float(xs[i - 1].min()), float(xs[i - 1].max()))
+        if lead[i] > win.front_m:
+            s = run.move(s, rear[i - 1], lead[i - 1])
             win = run.window
             u_rec[lo : win.lo] = 0.0
             lo = win.lo

@@ -162,17 +162,26 @@ def slack_at_rest_load(line: LineSystem, R: NDArray[np.float64]) -> NDArray[np.f
     return f
 
 
-def line_active_set(cache: ColumnCache, line: LineSystem, R, kc: float, weight: float) -> ActiveSet:
-    """The contact / slack-dropper system of ``line`` on the factor behind ``cache``."""
+def line_active_set(
+    cache: ColumnCache,
+    line: LineSystem,
+    R,
+    kc: float,
+    weight: float,
+    droppers: NDArray[np.intp] | None = None,
+) -> ActiveSet:
+    """The contact / slack-dropper system of ``line`` on the factor behind ``cache``;
+    ``droppers``: the line's droppers it holds (None: all; slack sets are positions in it)."""
     d = line.model.droppers
+    i = slice(None) if droppers is None else droppers
     return ActiveSet(
         cache,
         line.ground,
-        line.dropper_upper,
-        line.dropper_lower,
-        R,
-        d.stiffness_tension_N_m,
-        d.stiffness_compression_N_m,
+        line.dropper_upper[i],
+        line.dropper_lower[i],
+        np.asarray(R, dtype=float)[i],
+        d.stiffness_tension_N_m[i],
+        d.stiffness_compression_N_m[i],
         kc,
         weight,
     )

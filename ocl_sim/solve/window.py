@@ -47,13 +47,13 @@ import numpy as np
 import scipy.sparse as sp
 from numpy.typing import NDArray
 
-from ocl_sim.solve.active_set import ActiveSet
 from ocl_sim.solve.banded import BandedCholesky, ColumnCache
 from ocl_sim.solve.contact import ContactTrack
 from ocl_sim.solve.line_system import (
     LineSystem,
     PantographStack,
     chainage_of_dofs,
+    line_active_set,
     slack_at_rest_load,
 )
 from ocl_sim.solve.settings import HHTCoefficients, WindowSettings
@@ -225,23 +225,12 @@ class WindowRun:
         t0 = _time.perf_counter()
         factor = BandedCholesky(self.coef.effective(wline.M, wline.C, wline.K))
         self.factorise_s += _time.perf_counter() - t0
-        R = self.R
         # the droppers with an end in the window: those wholly outside are at rest
         ground = wline.ground
         drops = np.flatnonzero((wline.dropper_upper != ground) | (wline.dropper_lower != ground))
-        d = self.line.model.droppers
-        aset = ActiveSet(
-            ColumnCache(factor, capacity=4096),
-            ground,
-            wline.dropper_upper[drops],
-            wline.dropper_lower[drops],
-            R[drops],
-            d.stiffness_tension_N_m[drops],
-            d.stiffness_compression_N_m[drops],
-            self.kc,
-            self.coef.w,
-        )
-        f_rest = slack_at_rest_load(wline, R)
+        cache = ColumnCache(factor, capacity=4096)
+        aset = line_active_set(cache, wline, self.R, self.kc, self.coef.w, drops)
+        f_rest = slack_at_rest_load(wline, self.R)
         u_rest = None if f_rest is None else factor.solve(f_rest[: wline.n])
         const = StepConstants.build(
             self.coef,
