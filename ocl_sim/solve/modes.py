@@ -6,6 +6,9 @@ registration stiffness, the masses of the equilibrium's model — without pantog
 about 0, which gives the lowest modes. ``ocl modes SCENARIO`` prints them; each mode is
 described by where its kinetic energy is (contact, messenger or stitch wires) and by the
 chainage of its largest contact-wire displacement.
+
+:func:`modes_below` counts the modes below a frequency without computing them (a Sturm count),
+the size a modal basis of the line would have (docs/benchmarks.md, "The floor of a step").
 """
 
 from __future__ import annotations
@@ -18,8 +21,9 @@ import scipy.sparse.linalg as spla
 from numpy.typing import NDArray
 
 from ocl_sim.model.model import Model
+from ocl_sim.solve.line_system import chainage_of_dofs
 
-__all__ = ["LineModes", "line_modes", "MAX_MODES"]
+__all__ = ["LineModes", "line_modes", "modes_below", "MAX_MODES"]
 
 #: Most modes one call computes (a 1.5 km wire line has about a thousand below 20 Hz).
 MAX_MODES = 500
@@ -95,3 +99,43 @@ def line_modes(model: Model, n_modes: int = 20) -> LineModes:
     peak = x[np.argmax(np.abs(shapes[w_dofs]), axis=0)]
     omega2 = np.clip(vals, 0.0, None)
     return LineModes(np.sqrt(omega2) / (2.0 * np.pi), shapes, share, peak)
+
+
+def modes_below(model: Model, frequency_Hz: float) -> int:
+    """Number of natural modes of the line (every dropper taut) below ``frequency_Hz``.
+
+    Sylvester's law of inertia: the eigenvalues of ``K φ = ω² M φ`` below ``ω_c²`` are as
+    many as the negative pivots ``D`` of ``K − ω_c² M = L D Lᵀ``. The factorisation is an
+    unpivoted LU (SuperLU, natural ordering, no row exchanges: ``U = D Lᵀ``) in the solver's
+    chainage numbering, where the matrix is banded.
+
+    Parameters
+    ----------
+    model
+        The line (``Equilibrium.model``).
+    frequency_Hz
+        Cut-off frequency [Hz], positive.
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    ValueError
+        For a cut-off that is not positive.
+    RuntimeError
+        If the factorisation exchanged rows (a zero pivot: the cut-off is a natural
+        frequency to round-off; move it slightly).
+    """
+    if not frequency_Hz > 0.0:
+        raise ValueError(f"frequency_Hz must be positive, got {frequency_Hz}")
+    free = model.free_dofs
+    order = free[np.argsort(chainage_of_dofs(model)[free], kind="stable")]
+    omega2 = (2.0 * np.pi * frequency_Hz) ** 2
+    A = sp.csc_matrix((model.K - omega2 * model.M).tocsr()[order][:, order])
+    lu = spla.splu(A, permc_spec="NATURAL", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+    identity = np.arange(A.shape[0])
+    if not (np.array_equal(lu.perm_r, identity) and np.array_equal(lu.perm_c, identity)):
+        raise RuntimeError("the factorisation exchanged rows: the pivots are not an LDLᵀ")
+    return int(np.count_nonzero(lu.U.diagonal() < 0.0))

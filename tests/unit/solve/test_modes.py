@@ -10,7 +10,7 @@ from typer.testing import CliRunner
 from ocl_sim.assess.inputs import load_scenario
 from ocl_sim.cli import app
 from ocl_sim.run.prepare import prepare
-from ocl_sim.solve.modes import line_modes
+from ocl_sim.solve.modes import line_modes, modes_below
 
 N_SPANS = 10  # the short copy of annexA_id1 (tests/builders.py)
 
@@ -50,6 +50,18 @@ def test_first_pass_band_of_a_periodic_line_holds_one_mode_per_span(model_and_mo
     band = f[N_SPANS - 1] - f[0]
     assert f[N_SPANS] - f[N_SPANS - 1] > band
     assert np.all(np.diff(f[:N_SPANS]) < band)
+
+
+def test_sturm_count_agrees_with_the_eigenpairs(model_and_modes):
+    # between two computed frequencies the count is the number of modes below, exactly
+    model, m = model_and_modes
+    f = m.frequency_Hz
+    for k in range(1, f.size):
+        if f[k] - f[k - 1] > 1e-6 * f[k]:
+            assert modes_below(model, 0.5 * (f[k - 1] + f[k])) == k
+    assert modes_below(model, 0.5 * f[0]) == 0
+    with pytest.raises(ValueError, match="positive"):
+        modes_below(model, 0.0)
 
 
 def test_cli_prints_the_table_and_json(scenario_path):
