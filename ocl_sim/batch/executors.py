@@ -46,8 +46,14 @@ __all__ = [
 EXECUTORS = ("local", "dask")
 #: Files of a complete ``ocl run`` result (docs/results.md).
 RESULT_FILES = ("scenario.resolved.yaml", "summary.json", "timeseries.h5", "report.txt")
-#: Environment of local worker processes: one BLAS thread each (the cores go to the processes).
-_WORKER_ENV = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+#: Environment of local worker processes: one BLAS thread each and one thread for the compiled
+#: substitution (:mod:`ocl_sim.solve.kernels`): the cores go to the processes.
+_WORKER_ENV = {
+    "OMP_NUM_THREADS": "1",
+    "OPENBLAS_NUM_THREADS": "1",
+    "MKL_NUM_THREADS": "1",
+    "NUMBA_NUM_THREADS": "1",
+}
 
 
 def default_jobs(n_cases: int | None = None) -> int:
@@ -143,7 +149,7 @@ def complete_result(folder: Path, key: str) -> bool:
 # -- executors --------------------------------------------------------------------------------
 @contextlib.contextmanager
 def local_pool(max_workers: int) -> Iterator[cf.ProcessPoolExecutor]:
-    """A pool of fresh worker processes with one BLAS thread each (:data:`_WORKER_ENV`).
+    """A pool of fresh worker processes with one BLAS (and numba) thread each (:data:`_WORKER_ENV`).
 
     Workers are spawned, not forked: a forked child inherits the parent's BLAS thread pool
     (measured: two threads per worker of ``ocl certify -j 2`` on two cores, each case 3–4× slower

@@ -23,10 +23,14 @@ Tolerances (:data:`RELATIVE_TOLERANCE`, :data:`ABSOLUTE_TOLERANCE`): the run is 
 differ is the floating-point round-off of the linear-algebra kernels (OpenBLAS selects its
 kernels by processor; summation order and fused multiply–add change the last bits, ~1e-16
 relative per operation) and of other numpy/scipy versions. The integration is a stable,
-damped linear system between contact events, so round-off is not amplified exponentially;
-a difference of 1e-6 relative is ten orders of magnitude above round-off and four below the
-printed precision of Tables A.6–A.8 (0.1 N on ~30–300 N). A real change of the model or of a
-default (an element length, the contact stiffness, a filter) moves results by far more.
+damped linear system between contact events, and for the Annex A lines and annexB2 a
+difference of 1e-6 relative is ten orders of magnitude above round-off and four below the
+printed precision of Tables A.6–A.8 (0.1 N on ~30–300 N). annexB1 is the exception: its
+contact and slack-dropper events amplify round-off to ≈ 1e-4 relative (a change of its contact
+stiffness by 1e-13 relative moves its F_min by 0.006 N; docs/validation.md 1.1, the compiled
+substitution), so its pinned values hold only for the same arithmetic — the same machine,
+kernels and threads, which is what CI checks. A real change of the model or of a default (an
+element length, the contact stiffness, a filter) moves results by far more.
 """
 
 from __future__ import annotations

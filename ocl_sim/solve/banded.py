@@ -24,6 +24,9 @@ from numpy.typing import NDArray
 from scipy.linalg import lapack
 from scipy.linalg.blas import daxpy
 
+from ocl_sim.solve import kernels
+from ocl_sim.solve.kernels import CompiledSubstitution
+
 __all__ = ["BandedCholesky", "ColumnCache", "ColumnCacheFullError", "WINDOW_TOLERANCE"]
 
 #: Relative size of the solution at the window edges below which a column is accepted.
@@ -61,6 +64,9 @@ class BandedCholesky:
         self.n = n
         self.kd = kd
         self.factor = np.asfortranarray(cb)
+        self._band = ab  # A itself, for the compiled substitution's blocks (built on first use)
+        self._compiled: CompiledSubstitution | None = None
+        self._compiled_tried = False
 
     def solve(self, b: NDArray[np.float64]) -> NDArray[np.float64]:
         """``A⁻¹ b`` (``b`` of shape ``(n,)`` or ``(n, k)``)."""
@@ -70,9 +76,39 @@ class BandedCholesky:
         return x
 
     def solve_inplace(self, b: NDArray[np.float64]) -> NDArray[np.float64]:
-        """``A⁻¹ b`` overwriting a contiguous 1-D ``b`` where LAPACK allows it."""
+        """``A⁻¹ b`` overwriting a contiguous 1-D ``b`` (the time step's substitution).
+
+        By the compiled kernels of :mod:`ocl_sim.solve.kernels` where they are available and
+        the matrix has at least :data:`~ocl_sim.solve.kernels.MIN_ROWS` rows (on two threads
+        where the columns of ``A⁻¹`` decay within a quarter of the rows), else LAPACK's
+        ``dpbtrs``; the two agree to round-off.
+        """
+        compiled = self.compiled()
+        if compiled is not None:
+            return compiled.solve_inplace(b)
         x, _ = lapack.dpbtrs(self.factor, b, lower=1, overwrite_b=1)
         return x
+
+    def compiled(self) -> CompiledSubstitution | None:
+        """The compiled substitution of this matrix (built on first use), or None where the
+        kernels are off or the matrix is small (:mod:`ocl_sim.solve.kernels`)."""
+        if not self._compiled_tried:
+            self._compiled_tried = True
+            if self.n >= kernels.MIN_ROWS and kernels.available():
+                self._compiled = kernels.CompiledSubstitution(
+                    self._band, self.factor, self.split_margin()
+                )
+        return self._compiled
+
+    def split_margin(self) -> int | None:
+        """Rows beyond the middle row that its column of ``A⁻¹`` needs to fall below
+        :data:`WINDOW_TOLERANCE` of its peak on both sides (:meth:`column`), plus the
+        half-bandwidth; ``None`` where it needs a quarter of the rows or more (the inverse
+        does not decay: a static stiffness)."""
+        h = self.n // 2
+        lo, hi, _ = self.column(h, 16 * (self.kd + 1))
+        margin = max(h - lo, hi - h) + self.kd + 1
+        return margin if 4 * margin < self.n else None
 
     def column(self, k: int, half_width: int) -> tuple[int, int, NDArray[np.float64]]:
         """Column ``k`` of ``A⁻¹`` on a window where it is not negligible.

@@ -1,0 +1,245 @@
+"""Compiled banded substitution: the time step's ``A⁻¹ b`` on one or two cores (numba).
+
+LAPACK's ``dpbtrs`` substitutes a banded Cholesky factor column by column; each row waits for
+the division and the updates of the row before it, ≈ 16 ns per row and sweep on the project's
+2-core VM whatever the half-bandwidth (docs/benchmarks.md, "The floor of a step"). The kernels
+here are row-oriented and unrolled for the factor's half-bandwidth ``kd``: row ``i`` of
+``L y = b`` is ``y_i = (b_i − Σ_{k ≥ 2} L_{i,i−k} y_{i−k} − L_{i,i−1} y_{i−1}) / L_ii`` with the
+reciprocal of the diagonal kept and the term of the newest unknown added last, so the chain of
+dependent operations from row to row is one multiply-add and one multiply (≈ 6 ns per row).
+
+**Two halves on two cores.** A column of the inverse of the *effective* matrix of an implicit
+step decays geometrically away from the diagonal (the mass term dominates,
+:mod:`ocl_sim.solve.banded`). The rows ``[0, h)`` of ``A x = b`` therefore follow to round-off
+from the diagonal block ``A[0 : h + m]`` alone and the rows ``[h, n)`` from ``A[h − m : n]``,
+once the margin ``m`` is wider than the distance over which such a column falls below
+:data:`~ocl_sim.solve.banded.WINDOW_TOLERANCE` of its peak: two independent substitutions, run
+on two threads. :class:`CompiledSubstitution` measures that distance on the factor at the split,
+checks the split solution against LAPACK's on a random right-hand side once, and otherwise
+substitutes on one chain (a static stiffness, whose inverse does not decay, is never split).
+
+The kernels' source is generated for each ``kd`` and compiled on first use; where the cache
+folder (``$OCL_SIM_CACHE_DIR``, else ``~/.cache/ocl-sim``) is writable, numba keeps the
+machine code there, so later processes load it in milliseconds. ``OCL_SIM_COMPILED=0`` turns
+the kernels off (LAPACK throughout; results agree to round-off).
+The threads are :func:`threads`: at most 2, at most ``numba.get_num_threads()`` (worker
+processes of a batch get ``NUMBA_NUM_THREADS=1``: there the cores go to the processes), and one
+thread at a time per process launches the two-thread kernel. Where it cannot, the two halves
+run one after the other: the same arithmetic, so a result does not depend on the threads.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+import sys
+import threading
+from pathlib import Path
+from types import ModuleType
+
+import numba
+import numpy as np
+from numpy.typing import NDArray
+from scipy.linalg import lapack
+
+__all__ = ["CompiledSubstitution", "available", "threads"]
+
+FloatArray = NDArray[np.float64]
+
+#: Rows below which the kernels are not used (the compilation would not pay).
+MIN_ROWS = 2000
+#: Relative agreement with LAPACK demanded of a split substitution before it is used.
+SPLIT_CHECK_TOLERANCE = 1e-12
+
+_lock = threading.Lock()
+_modules: dict[int, ModuleType] = {}
+_launch = threading.Lock()
+#: Values of ``OCL_SIM_COMPILED`` that turn the kernels off.
+OFF = ("0", "false", "no", "off")
+
+
+def available() -> bool:
+    """Whether the compiled kernels are used: unless ``OCL_SIM_COMPILED`` is one of :data:`OFF`."""
+    return os.environ.get("OCL_SIM_COMPILED", "1").strip().lower() not in OFF
+
+
+def threads() -> int:
+    """Threads a substitution may use: 1 or 2 (see the module docstring)."""
+    return max(1, min(2, int(numba.get_num_threads())))
+
+
+def _source(kd: int) -> str:
+    far_f = " + ".join(f"R[i, {k}] * y[p - {k + 1}]" for k in range(kd - 1, 0, -1)) or "0.0"
+    far_b = " + ".join(f"cb[{k}, j] * y[j + {k}]" for k in range(kd, 1, -1)) or "0.0"
+    return f'''"""Substitution kernels, half-bandwidth {kd} (generated: ocl_sim.solve.kernels)."""
+import numba
+
+
+@numba.njit(boundscheck=False, nogil=True, cache=True)
+def forward(R, invd, y):
+    for i in range(invd.size):
+        p = {kd} + i
+        y[p] = (y[p] - ({far_f}) - R[i, 0] * y[p - 1]) * invd[i]
+
+
+@numba.njit(boundscheck=False, nogil=True, cache=True)
+def backward(cb, invd, y):
+    for j in range(invd.size - 1, -1, -1):
+        y[j] = (y[j] - ({far_b}) - cb[1, j] * y[j + 1]) * invd[j]
+
+
+@numba.njit(boundscheck=False, nogil=True, cache=True)
+def one(R, invd, cb, y):
+    forward(R, invd, y)
+    backward(cb, invd, y[{kd}:])
+
+
+@numba.njit(parallel=True, nogil=True, cache=True)
+def two(R0, i0, c0, y0, R1, i1, c1, y1):
+    for t in numba.prange(2):
+        if t == 0:
+            one(R0, i0, c0, y0)
+        else:
+            one(R1, i1, c1, y1)
+
+'''
+
+
+def _cache_dir() -> Path:
+    base = os.environ.get("OCL_SIM_CACHE_DIR") or os.path.join(
+        os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"),
+        "ocl-sim",
+    )
+    return Path(base) / f"kernels-numba-{numba.__version__}"
+
+
+def _kernels(kd: int) -> ModuleType:
+    """The compiled kernels for half-bandwidth ``kd`` (generated, imported, memoised)."""
+    with _lock:
+        mod = _modules.get(kd)
+        if mod is not None:
+            return mod
+        name = f"_ocl_sim_band_kd{kd}"
+        src = _source(kd)
+        path = _cache_dir() / f"{name}.py"
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            if not path.is_file() or path.read_text(encoding="utf-8") != src:
+                tmp = path.with_suffix(f".{os.getpid()}.tmp")
+                tmp.write_text(src, encoding="utf-8")
+                os.replace(tmp, path)  # atomic: a concurrent process reads all or nothing
+            spec = importlib.util.spec_from_file_location(name, path)
+            mod = importlib.util.module_from_spec(spec)
+            sys.modules[name] = mod  # numba's cache finds the module by name
+            spec.loader.exec_module(mod)
+        except OSError:  # no writable cache folder: compile in memory, every process
+            mod = ModuleType(name)
+            sys.modules[name] = mod
+            exec(compile(src.replace("cache=True", "cache=False"), name, "exec"), mod.__dict__)  # noqa: S102
+        _modules[kd] = mod
+        return mod
+
+
+class _Part:
+    """One independent substitution: the factor of a diagonal block in the kernels' layout."""
+
+    def __init__(self, cb: FloatArray, kd: int) -> None:
+        if cb.shape[0] < kd + 1:  # a block of smaller half-bandwidth: pad with zeros
+            cb = np.vstack([cb, np.zeros((kd + 1 - cb.shape[0], cb.shape[1]))])
+        self.cb = np.asfortranarray(cb)
+        m = cb.shape[1]
+        self.invd = 1.0 / cb[0]
+        self.R = np.zeros((m, kd))  # R[i, k] = L[i, i − 1 − k]
+        for k in range(kd):
+            self.R[k + 1 :, k] = cb[k + 1, : m - k - 1]
+        self.y = np.zeros(m + 2 * kd)  # kd zeros before and after the unknowns
+
+    @property
+    def args(self) -> tuple:
+        return self.R, self.invd, self.cb, self.y
+
+
+class CompiledSubstitution:
+    """``x = A⁻¹ b`` for a banded SPD ``A`` by the compiled kernels, on one or two threads.
+
+    Parameters
+    ----------
+    ab
+        ``A`` in LAPACK's lower band storage (``ab[d, j] = A[j + d, j]``), shape ``(kd + 1, n)``.
+    factor
+        Its Cholesky factor in the same storage (``dpbtrf``).
+    split_margin
+        Rows each half extends beyond the split: the one-sided width over which a column of
+        ``A⁻¹`` at the split is above the tolerance, plus the half-bandwidth (``None``: never
+        split, e.g. a static stiffness).
+    """
+
+    def __init__(self, ab: FloatArray, factor: FloatArray, split_margin: int | None) -> None:
+        kd, n = factor.shape[0] - 1, factor.shape[1]
+        self.kd, self.n = kd, n
+        self.kernels = _kernels(kd)
+        self.whole = _Part(factor, kd)
+        self.parts: tuple[_Part, _Part] | None = None
+        self.half = n // 2
+        self.margin = split_margin
+        self.threads = threads()
+        if split_margin is not None and 4 * split_margin < n:
+            h, m = self.half, split_margin
+            blocks = []
+            for a, b in ((0, h + m), (h - m, n)):
+                cb, info = lapack.dpbtrf(np.asfortranarray(ab[:, a:b]), lower=1)
+                if info != 0:
+                    break
+                blocks.append(_Part(cb, kd))
+            if len(blocks) == 2:
+                self.parts = (blocks[0], blocks[1])
+                if not self._split_agrees(factor):
+                    self.parts = None
+
+    @property
+    def split(self) -> bool:
+        """Whether the two-thread substitution is available for this matrix."""
+        return self.parts is not None
+
+    def _split_agrees(self, factor: FloatArray) -> bool:
+        b = np.random.default_rng(0).standard_normal(self.n)
+        ref, _ = lapack.dpbtrs(factor, b, lower=1)
+        x = b.copy()
+        self._two(x)
+        scale = float(np.abs(ref).max()) or 1.0
+        return bool(np.abs(x - ref).max() <= SPLIT_CHECK_TOLERANCE * scale)
+
+    def _one(self, b: FloatArray) -> None:
+        kd, n, w = self.kd, self.n, self.whole
+        w.y[kd : kd + n] = b
+        self.kernels.one(*w.args)
+        b[:] = w.y[kd : kd + n]
+
+    def _parallel(self) -> bool:
+        """Whether this call may run the two halves on two threads (else one after the other:
+        the same arithmetic, so the results do not depend on the threads)."""
+        return self.threads >= 2 and _launch.acquire(blocking=False)
+
+    def _two(self, b: FloatArray) -> None:
+        kd, n, h, m = self.kd, self.n, self.half, self.margin
+        p0, p1 = self.parts
+        p0.y[kd : kd + h + m] = b[: h + m]
+        p1.y[kd : kd + n - h + m] = b[h - m :]
+        if self._parallel():
+            try:
+                self.kernels.two(*p0.args, *p1.args)
+            finally:
+                _launch.release()
+        else:
+            self.kernels.one(*p0.args)
+            self.kernels.one(*p1.args)
+        b[:h] = p0.y[kd : kd + h]
+        b[h:] = p1.y[kd + m : kd + m + n - h]
+
+    def solve_inplace(self, b: FloatArray) -> FloatArray:
+        """``A⁻¹ b`` overwriting the contiguous 1-D ``b`` (returned)."""
+        if self.parts is not None:
+            self._two(b)
+        else:
+            self._one(b)
+        return b

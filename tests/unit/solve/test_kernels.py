@@ -1,0 +1,147 @@
+"""The compiled banded substitution (ocl_sim.solve.kernels) against LAPACK's ``dpbtrs``.
+
+The time step's ``A⁻¹ b`` by the row-oriented kernels, on one chain and as two independent
+halves on two threads, must agree with LAPACK to round-off on the matrices the solver
+factorises: the effective matrix of an implicit step (its inverse decays: split) and a static
+stiffness (its inverse does not: never split). A passage with the kernels must agree with one
+without to what round-off can grow to in a few hundred steps.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+from builders import simple_line
+from scipy.linalg import lapack
+
+from ocl_sim.solve import kernels
+from ocl_sim.solve.banded import BandedCholesky
+from ocl_sim.solve.dynamic import simulate
+from ocl_sim.solve.equilibrium import solve_equilibrium
+from ocl_sim.solve.line_system import LineSystem
+from ocl_sim.solve.settings import DynamicSettings, HHTCoefficients, PantographInput
+
+#: Round-off of a substitution of ~10⁴ rows relative to the solution's largest entry: a few
+#: ulps per row operation, far below any physical digit.
+ROUND_OFF = 1e-12
+SETTINGS = DynamicSettings(1e-3, 1e6, 0.0125, 1e-4)
+
+
+@pytest.fixture(scope="module")
+def equilibrium():
+    return solve_equilibrium(simple_line(n_spans=7, h=0.25))
+
+
+@pytest.fixture(scope="module")
+def line(equilibrium):
+    return LineSystem.build(equilibrium.model, SETTINGS)
+
+
+def _effective(line) -> sp.csr_matrix:
+    return sp.csr_matrix(HHTCoefficients.hht(1e-3, 0.0).effective(line.M, line.C, line.K))
+
+
+def _agreement(factor: BandedCholesky, x: np.ndarray, b: np.ndarray) -> float:
+    ref, _ = lapack.dpbtrs(factor.factor, b.copy(), lower=1)
+    return float(np.abs(x - ref).max() / np.abs(ref).max())
+
+
+def test_the_effective_matrix_is_split_and_both_paths_agree_with_lapack(line):
+    f = BandedCholesky(_effective(line))
+    assert f.n >= kernels.MIN_ROWS
+    b = np.random.default_rng(3).standard_normal(f.n)
+    x = f.solve_inplace(b.copy())
+    assert f._compiled is not None and f._compiled.split
+    assert 4 * f._compiled.margin < f.n
+    assert _agreement(f, x, b) <= ROUND_OFF
+    one = b.copy()
+    f._compiled._one(one)
+    two = b.copy()
+    f._compiled._two(two)
+    assert _agreement(f, one, b) <= ROUND_OFF
+    assert _agreement(f, two, b) <= ROUND_OFF
+    # the halves on one thread, one after the other: the same arithmetic, to the bit
+    f._compiled.threads = 1
+    serial = f.solve_inplace(b.copy())
+    f._compiled.threads = 2
+    assert np.array_equal(serial, f.solve_inplace(b.copy()))
+
+
+def test_a_static_stiffness_is_never_split_and_agrees_on_one_chain(line):
+    f = BandedCholesky(line.K)
+    assert f.split_margin() is None  # K⁻¹ does not decay: the halves are not independent
+    b = np.random.default_rng(4).standard_normal(f.n)
+    x = f.solve_inplace(b.copy())
+    assert f._compiled is not None and not f._compiled.split
+    assert _agreement(f, x, b) <= ROUND_OFF
+
+
+def test_a_split_that_disagrees_with_lapack_is_not_used(line):
+    f = BandedCholesky(_effective(line))
+    margin = f.split_margin()
+    assert margin is not None
+    # a margin far too narrow for the decay: the check against LAPACK refuses the halves
+    narrow = kernels.CompiledSubstitution(f._band, f.factor, 1)
+    assert not narrow.split
+    wide = kernels.CompiledSubstitution(f._band, f.factor, margin)
+    assert wide.split
+
+
+def test_off_switch_and_small_matrices_use_lapack(line, monkeypatch):
+    monkeypatch.setenv("OCL_SIM_COMPILED", "0")
+    f = BandedCholesky(_effective(line))
+    b = np.random.default_rng(5).standard_normal(f.n)
+    x = f.solve_inplace(b.copy())
+    assert f._compiled is None
+    assert _agreement(f, x, b) == 0.0
+    monkeypatch.delenv("OCL_SIM_COMPILED")
+    small = BandedCholesky(sp.csr_matrix(_effective(line)[:500, :500]))
+    small.solve_inplace(np.ones(small.n))
+    assert small._compiled is None
+
+
+def test_an_unwritable_cache_folder_compiles_in_memory(tmp_path, monkeypatch):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("not a folder", encoding="utf-8")
+    monkeypatch.setenv("OCL_SIM_CACHE_DIR", str(blocker / "sub"))
+    kd = 2  # a half-bandwidth no other test compiles
+    monkeypatch.delitem(kernels._modules, kd, raising=False)
+    n = 600
+    rng = np.random.default_rng(6)
+    ab = np.zeros((kd + 1, n), order="F")
+    ab[0] = 4.0 + rng.random(n)
+    ab[1:] = 0.5 * (rng.random((kd, n)) - 0.5)
+    cb, info = lapack.dpbtrf(ab.copy(order="F"), lower=1)
+    assert info == 0
+    sub = kernels.CompiledSubstitution(ab, np.asfortranarray(cb), None)
+    b = rng.standard_normal(n)
+    x = sub.solve_inplace(b.copy())
+    ref, _ = lapack.dpbtrs(cb, b.copy(), lower=1)
+    assert np.abs(x - ref).max() <= ROUND_OFF * np.abs(ref).max()
+    assert not (blocker / "sub").exists()
+
+
+def test_a_passage_with_the_kernels_agrees_with_one_without(equilibrium, monkeypatch):
+    # the two-mass pantograph of test_blas_threads.py, 120 N, at 60 m/s
+    mass, damping = np.diag([7.5, 15.0]), np.diag([45.0, 100.0])
+    pant = PantographInput("p", mass, damping, np.array([[7e3, -7e3], [-7e3, 7160.0]]), 120.0, 60.0)
+
+    def passage():
+        sim = simulate(
+            equilibrium.model,
+            equilibrium.dropper_reference_tension_N,
+            equilibrium.w_m,
+            [pant],
+            60.0,
+            0.4,
+            SETTINGS,
+        )
+        return sim.series.contact_force_N[0]
+
+    with_kernels = passage()
+    monkeypatch.setenv("OCL_SIM_COMPILED", "0")
+    without = passage()
+    assert np.isfinite(with_kernels).all() and with_kernels.size > 300
+    # round-off grown over 400 steps of a contact problem: still ten digits of the force
+    np.testing.assert_allclose(with_kernels, without, rtol=0, atol=1e-9 * np.abs(without).max())
