@@ -69,6 +69,7 @@ class ActiveSet:
         self.drop_coef[:, 1] = -1.0
         self.iterations = 0
         self._struct: dict[bytes, tuple] = {}
+        self._struct_evictions: dict[bytes, int] = {}
         self._row_cache: dict[int, NDArray[np.intp]] = {}
         self._diag_cache: dict[int, tuple] = {}
 
@@ -219,7 +220,10 @@ class ActiveSet:
         cache = self.cache
         if hit is not None:
             D, cols, slots, X = hit
-            if np.array_equal(cache.owner[slots], D):
+            if self._struct_evictions.get(key) == cache.evictions or np.array_equal(
+                cache.owner[slots], D
+            ):  # no column evicted since, or not these
+                self._struct_evictions[key] = cache.evictions
                 cache.used[slots] = cache.clock
                 return hit
         flat = rdofs.ravel().tolist()
@@ -233,7 +237,9 @@ class ActiveSet:
         X = 0.5 * (X + X.T)
         if len(self._struct) > 4096:
             self._struct.clear()
+            self._struct_evictions.clear()
         hit = self._struct[key] = (D, cols, slots, X)
+        self._struct_evictions[key] = cache.evictions
         return hit
 
     def _elong(self, u: NDArray[np.float64], idx: NDArray[np.intp]) -> NDArray[np.float64]:

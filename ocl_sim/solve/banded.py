@@ -154,8 +154,10 @@ class ColumnCache:
     """Least-recently-used store of columns of ``A⁻¹`` (see :meth:`BandedCholesky.column`).
 
     Each column is kept on its window only: slot ``s`` holds ``(A⁻¹)[lo_s:hi_s, k_s]`` in
-    ``store[s, :hi_s − lo_s]``. Columns wider than the slots (a static stiffness, whose inverse
-    does not decay) go to a dictionary of full vectors.
+    ``store[s, :hi_s − lo_s]``; ``slot_of[k]`` is the slot of column ``k`` (−1: none) and
+    ``evictions`` counts the columns dropped for others (a slot's owner changed). Columns wider
+    than the slots (a static stiffness, whose inverse does not decay) go to a dictionary of
+    full vectors.
 
     Parameters
     ----------
@@ -177,7 +179,8 @@ class ColumnCache:
         self.hi = np.zeros(self.capacity, dtype=np.intp)
         self.owner = np.full(self.capacity, -1, dtype=np.intp)
         self.used = np.zeros(self.capacity, dtype=np.int64)
-        self.slot_of: dict[int, int] = {}
+        self.slot_of = np.full(factor.n + 1, -1, dtype=np.intp)  # slot of each column, or −1
+        self.evictions = 0
         self.clock = 0
         self.computed = 0
         self._free = list(range(self.capacity - 1, -1, -1))
@@ -188,14 +191,25 @@ class ColumnCache:
 
     def slots(self, dofs: NDArray[np.intp]) -> NDArray[np.intp]:
         """Slots holding the columns ``dofs`` (computed where missing)."""
-        out = np.empty(len(dofs), dtype=np.intp)
-        slot_of, used, clock = self.slot_of, self.used, self.clock
-        for i, d in enumerate(dofs.tolist()):
-            s = slot_of.get(d)
-            if s is None:
-                s = self._fill(d)
-            used[s] = clock
-            out[i] = s
+        out = self.slot_of[dofs]
+        missing = out < 0
+        if not missing.any():
+            self.used[out] = self.clock
+            return out
+        if len(self._free) < int(missing.sum()):  # evictions: in order, as each is needed
+            slot_of, used, clock = self.slot_of, self.used, self.clock
+            for i, d in enumerate(dofs.tolist()):
+                s = int(slot_of[d])
+                if s < 0:
+                    s = self._fill(d)
+                used[s] = clock
+                out[i] = s
+            return out
+        for i in np.flatnonzero(missing).tolist():  # free slots: no column is evicted
+            d = int(dofs[i])
+            s = int(self.slot_of[d])  # a repeated DOF, filled a moment ago
+            out[i] = s if s >= 0 else self._fill(d)
+        self.used[out] = self.clock
         return out
 
     def entries(self, slots: NDArray[np.intp], rows: NDArray[np.intp]) -> NDArray[np.float64]:
@@ -222,7 +236,8 @@ class ColumnCache:
                 raise ColumnCacheFullError(
                     "column cache too small for the columns of one time step"
                 )
-            del self.slot_of[int(self.owner[s])]
+            self.slot_of[self.owner[s]] = -1
+            self.evictions += 1
         lo, hi, x = self.factor.column(d, self.half_width)
         if hi - lo > self.width:
             # A wide column: re-allocate the store to the full width (static matrices).
