@@ -70,6 +70,7 @@ class ActiveSet:
         self.iterations = 0
         self._struct: dict[bytes, tuple] = {}
         self._struct_evictions: dict[bytes, int] = {}
+        self._pairs: tuple[NDArray[np.intp] | None, int] = (None, 0)
         self._row_cache: dict[int, NDArray[np.intp]] = {}
         self._diag_cache: dict[int, tuple] = {}
 
@@ -116,7 +117,9 @@ class ActiveSet:
         """
         kc, w, ground = self.kc, self.w, self.ground
         n_q = valid.size
-        n_p = int(pair_pant.max(initial=-1)) + 1
+        if self._pairs[0] is not pair_pant:  # the same array every step of a run
+            self._pairs = (pair_pant, int(pair_pant.max(initial=-1)) + 1)
+        n_p = self._pairs[1]
         active = active & valid
         static = head_compliance is None
         cache = self.cache
@@ -189,7 +192,11 @@ class ActiveSet:
             if not self.all_can_slack:  # a dropper as stiff in compression is linear
                 T = np.where(self.can_slack, T, np.inf)
             new_slack = np.flatnonzero(T < 0.0)
-            if np.array_equal(new_active, active) and np.array_equal(new_slack, slack):
+            if (
+                new_slack.size == slack.size
+                and (new_active == active).all()
+                and (new_slack == slack).all()
+            ):
                 return u, F, active, slack, dz, coef_dofs, coef
             if it > MAX_ACTIVE_SET_ITERATIONS // 2:
                 # Cycling guard: change only the most violated item.
