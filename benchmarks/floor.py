@@ -7,8 +7,9 @@ Prints one JSON line for a scenario's line (default ``scenarios/annexA_id2.yaml`
    (:func:`ocl_sim.solve.modes.modes_below`), and
    ``modal_basis_MB``: what a basis of that many modes takes on every DOF of the line
    (``n × N × 8`` bytes), the memory a modal superposition of the whole line would hold;
-2. ``substitution_ns_per_row``: the banded back-substitution of the run's factor (LAPACK
-   ``dpbtrs``, forward and back) per row and sweep, median of 300;
+2. ``substitution_ns_per_row``: LAPACK's banded back-substitution (``dpbtrs``, forward and
+   back) of the line's factor per row and sweep, median of 300, and ``substitution_ms`` for
+   the step's DOFs;
 3. ``bytes_per_step_MB``: what one time step streams at the least — the factor twice (forward
    and back), ``[M C]`` once in CSR, eight passes over a line vector (``[pM; pC]`` read, the
    predictor written, the Newmark recurrence reading three and writing two) — and
@@ -17,9 +18,9 @@ Prints one JSON line for a scenario's line (default ``scenarios/annexA_id2.yaml`
    lower bound of a step's linear algebra however it is compiled, and
    ``realtime_bound`` = ``time_step_s / memory_floor`` the real-time factor it allows (the
    contact, the droppers, the recording and Python's share come on top);
-4. with ``--compiled`` (needs numba, not a dependency of ocl-sim): the same substitution on
-   the step's DOFs by compiled kernels, on one chain and as two independent halves on two
-   threads (:func:`compiled_substitution_ms`): what a compiled step could substitute in.
+4. with ``--compiled``: the same substitution on the step's DOFs by the solver's compiled
+   kernels (:mod:`ocl_sim.solve.kernels`), on one chain and as its two independent halves on
+   two threads and on one (:func:`compiled_substitution_ms`).
 
 Usage: ``python benchmarks/floor.py [SCENARIO] [--method direct|window] [--cutoffs-Hz 20 50
 100] [--compiled]``. The figures and what they mean for issue 19 are in docs/benchmarks.md
@@ -36,6 +37,7 @@ from dataclasses import replace
 
 import numpy as np
 import scipy.sparse as sp
+from scipy.linalg import lapack
 
 
 def read_bandwidth_GB_s(n_bytes: int, repeats: int = 200) -> float:
@@ -50,96 +52,31 @@ def read_bandwidth_GB_s(n_bytes: int, repeats: int = 200) -> float:
     return a.nbytes / float(np.median(times)) / 1e9
 
 
-def _band_factor(A) -> np.ndarray:
-    """LAPACK lower band Cholesky factor of a sparse SPD matrix numbered by chainage."""
-    from scipy.linalg import lapack
+def compiled_substitution_ms(A, repeats: int = 500) -> dict[str, float]:
+    """The substitution of ``A x = b`` by the solver's compiled kernels
+    (:class:`ocl_sim.solve.kernels.CompiledSubstitution`), median [ms]: on one chain over all
+    rows, and as its two independent halves on two threads (and one after the other on one);
+    each checked against LAPACK's ``dpbtrs`` (1e-12 of the solution's largest entry)."""
+    from ocl_sim.solve.banded import BandedCholesky
+    from ocl_sim.solve.kernels import CompiledSubstitution
 
-    coo = sp.coo_matrix(A)
-    low = coo.row >= coo.col
-    kd = int(np.max(coo.row[low] - coo.col[low]))
-    ab = np.zeros((kd + 1, A.shape[0]), order="F")
-    np.add.at(ab, (coo.row[low] - coo.col[low], coo.col[low]), coo.data[low])
-    cb, info = lapack.dpbtrf(ab, lower=1)
-    if info != 0:
-        raise RuntimeError("the effective matrix is not positive definite")
-    return np.asfortranarray(cb)
+    factor = BandedCholesky(A)
+    sub = CompiledSubstitution(factor._band, factor.factor, factor.split_margin())
+    b = np.random.default_rng(0).standard_normal(factor.n)
+    ref, _ = lapack.dpbtrs(factor.factor, b.copy(), lower=1)
 
+    def halves(threads: int):
+        def solve(x: np.ndarray) -> None:
+            sub.threads = threads
+            sub._two(x)
 
-def compiled_substitution_ms(A, margin: int = 256, repeats: int = 500) -> dict[str, float]:
-    """The substitution of ``A x = b`` by compiled kernels (numba), median [ms]: one chain
-    over all rows, and two halves on two threads.
+        return solve
 
-    The kernels are row-oriented, unrolled for the half-bandwidth, with the reciprocal
-    diagonal and the recurrence's last term added last. The halves are independent solves
-    of the diagonal blocks ``A[0 : h + margin]`` and ``A[h − margin : n]``, each kept on its
-    own half: exact to round-off because a column of the inverse of the effective matrix
-    decays geometrically (the mass term dominates, :mod:`ocl_sim.solve.banded`) — checked
-    here against LAPACK's ``dpbtrs`` (1e-12 of the solution's largest entry).
-    """
-    import numba
-    from scipy.linalg import lapack
-
-    cb = _band_factor(A)
-    kd, n = cb.shape[0] - 1, cb.shape[1]
-    far_f = " + ".join(f"R[i, {k}] * y[p - {k + 1}]" for k in range(kd - 1, 0, -1)) or "0.0"
-    far_b = " + ".join(f"cb[{k}, j] * y[j + {k}]" for k in range(kd, 1, -1)) or "0.0"
-    src = f"""
-def fwd(R, invd, y):
-    for i in range(invd.size):
-        p = {kd} + i
-        y[p] = (y[p] - ({far_f}) - R[i, 0] * y[p - 1]) * invd[i]
-
-def bwd(cb, invd, y):
-    for j in range(invd.size - 1, -1, -1):
-        y[j] = (y[j] - ({far_b}) - cb[1, j] * y[j + 1]) * invd[j]
-"""
-    space: dict = {}
-    exec(src, space)  # noqa: S102 - the kernel's text is generated above, for this kd
-    fwd = numba.njit(boundscheck=False, nogil=True)(space["fwd"])
-    bwd = numba.njit(boundscheck=False, nogil=True)(space["bwd"])
-
-    def part(a: int, b: int):
-        c = _band_factor(A[a:b, a:b])
-        if c.shape[0] < kd + 1:
-            c = np.asfortranarray(np.vstack([c, np.zeros((kd + 1 - c.shape[0], c.shape[1]))]))
-        m = b - a
-        R = np.zeros((m, kd))  # R[i, k] = L[i, i − 1 − k]
-        for k in range(kd):
-            R[k + 1 :, k] = c[k + 1 : k + 2, : m - k - 1].ravel()
-        return R, 1.0 / c[0], c, np.zeros(m + 2 * kd)
-
-    @numba.njit(parallel=True, nogil=True)
-    def two(R0, i0, c0, y0, R1, i1, c1, y1):
-        for t in numba.prange(2):
-            if t == 0:
-                fwd(R0, i0, y0)
-                bwd(c0, i0, y0[kd:])
-            else:
-                fwd(R1, i1, y1)
-                bwd(c1, i1, y1[kd:])
-
-    whole = part(0, n)
-    h = n // 2
-    p0, p1 = part(0, h + margin), part(h - margin, n)
-
-    def one_chain(x: np.ndarray) -> None:
-        R, invd, c, y = whole
-        y[kd : kd + n] = x
-        fwd(R, invd, y)
-        bwd(c, invd, y[kd:])
-        x[:] = y[kd : kd + n]
-
-    def two_threads(x: np.ndarray) -> None:
-        p0[3][kd : kd + h + margin] = x[: h + margin]
-        p1[3][kd : kd + n - h + margin] = x[h - margin :]
-        two(*p0, *p1)
-        x[:h] = p0[3][kd : kd + h]
-        x[h:] = p1[3][kd + margin : kd + margin + n - h]
-
-    b = np.random.default_rng(0).standard_normal(n)
-    ref, _ = lapack.dpbtrs(cb, b.copy(), lower=1)
-    out = {}
-    for name, solve in (("one_chain_ms", one_chain), ("two_threads_ms", two_threads)):
+    runs = {"one_chain_ms": sub._one}
+    if sub.split:
+        runs |= {"two_threads_ms": halves(2), "halves_one_thread_ms": halves(1)}
+    out = {"split_margin_rows": sub.margin if sub.split else None}
+    for name, solve in runs.items():
         x = b.copy()
         solve(x)
         if np.abs(x - ref).max() > 1e-12 * np.abs(ref).max():
@@ -193,10 +130,10 @@ def main(argv: list[str] | None = None) -> int:
     rng = np.random.default_rng(0)
     b = rng.standard_normal(factor.n)
     times = []
-    for _ in range(300):
+    for _ in range(300):  # LAPACK's substitution (the solver's own may be compiled)
         x = b.copy()
         t = time.perf_counter()
-        factor.solve_inplace(x)
+        lapack.dpbtrs(factor.factor, x, lower=1, overwrite_b=1)
         times.append(time.perf_counter() - t)
     solve_s = float(np.median(times))
 
