@@ -20,7 +20,8 @@ substitutes on one chain (a static stiffness, whose inverse does not decay, is n
 
 The kernels' source is generated for each ``kd`` and compiled on first use; where the cache
 folder (``$OCL_SIM_CACHE_DIR``, else ``~/.cache/ocl-sim``) is writable, numba keeps the
-machine code there, so later processes load it in milliseconds. ``OCL_SIM_COMPILED=0`` turns
+machine code there, so later processes load it (≈ 0.6 s with numba's start, against ≈ 3 s to
+compile). ``OCL_SIM_COMPILED=0`` turns
 the kernels off (LAPACK throughout; results agree to round-off).
 The threads are :func:`threads`: at most 2, at most ``numba.get_num_threads()`` (worker
 processes of a batch get ``NUMBA_NUM_THREADS=1``: there the cores go to the processes), and one
