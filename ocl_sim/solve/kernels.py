@@ -18,7 +18,13 @@ on two threads. :class:`CompiledSubstitution` measures that distance on the fact
 checks the split solution against LAPACK's on a random right-hand side once, and otherwise
 substitutes on one chain (a static stiffness, whose inverse does not decay, is never split).
 
-The kernels' source is generated for each ``kd`` and compiled on first use; where the cache
+**The product in the same pass.** In the fast scheme the right-hand side is ``M p_M + C p_C``
+(:mod:`ocl_sim.solve.stepper`); :meth:`CompiledSubstitution.solve_product` forms each row of
+it inside the forward substitution, from the rows of :class:`RowProduct`, in scipy's CSR order
+(the same sum to the bit): the product is shared by the two threads and the right-hand side is
+never written out and read back.
+
+The kernels' source is generated for each ``kd`` (and row length) and compiled on first use; where the cache
 folder (``$OCL_SIM_CACHE_DIR``, else ``~/.cache/ocl-sim``) is writable, numba keeps the
 machine code there, so later processes load it (≈ 0.6 s with numba's start, against ≈ 3 s to
 compile). ``OCL_SIM_COMPILED=0`` turns
@@ -43,7 +49,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.linalg import lapack
 
-__all__ = ["CompiledSubstitution", "available", "threads"]
+__all__ = ["CompiledSubstitution", "RowProduct", "available", "threads"]
 
 FloatArray = NDArray[np.float64]
 
@@ -53,7 +59,7 @@ MIN_ROWS = 2000
 SPLIT_CHECK_TOLERANCE = 1e-12
 
 _lock = threading.Lock()
-_modules: dict[int, ModuleType] = {}
+_modules: dict[str, ModuleType] = {}
 _launch = threading.Lock()
 #: Values of ``OCL_SIM_COMPILED`` that turn the kernels off.
 OFF = ("0", "false", "no", "off")
@@ -106,6 +112,55 @@ def two(R0, i0, c0, y0, R1, i1, c1, y1):
 '''
 
 
+def _product_source(kd: int, k: int) -> str:
+    """Kernels of ``x = A⁻¹ (M p_M + C p_C)``: the forward substitution computes each row's
+    right-hand side from the :class:`RowProduct` arrays as it reaches the row, in the order of
+    scipy's CSR product of ``[M C]`` (so the sum is the same to the bit)."""
+    far_f = " + ".join(f"R[i, {j}] * y[p - {j + 1}]" for j in range(kd - 1, 0, -1)) or "0.0"
+    far_b = " + ".join(f"cb[{j}, r] * y[r + {j}]" for j in range(kd, 1, -1)) or "0.0"
+    cols = "; ".join(f"c{j} = cols[{j}, g]" for j in range(k))
+    terms = [f"s += dM[{j}, g] * pM[c{j}]" for j in range(k)]
+    terms += [f"s += dC[{j}, g] * pC[c{j}]" for j in range(k)]
+    body = "\n        ".join(terms)
+    return f'''"""Product and substitution kernels, half-bandwidth {kd}, rows of {k} entries
+(generated: ocl_sim.solve.kernels)."""
+import numba
+
+
+@numba.njit(boundscheck=False, nogil=True, cache=True)
+def forward(R, invd, y, cols, dM, dC, pM, pC, a):
+    for i in range(invd.size):
+        g = a + i
+        {cols}
+        s = 0.0
+        {body}
+        p = {kd} + i
+        y[p] = (s - ({far_f}) - R[i, 0] * y[p - 1]) * invd[i]
+
+
+@numba.njit(boundscheck=False, nogil=True, cache=True)
+def backward(cb, invd, y):
+    for r in range(invd.size - 1, -1, -1):
+        y[r] = (y[r] - ({far_b}) - cb[1, r] * y[r + 1]) * invd[r]
+
+
+@numba.njit(boundscheck=False, nogil=True, cache=True)
+def one(R, invd, cb, y, cols, dM, dC, pM, pC, a):
+    forward(R, invd, y, cols, dM, dC, pM, pC, a)
+    backward(cb, invd, y[{kd}:])
+
+
+@numba.njit(parallel=True, nogil=True, cache=True)
+def two(R0, i0, c0, y0, a0, R1, i1, c1, y1, a1, cols, dM, dC, pM, pC):
+    for t in numba.prange(2):
+        if t == 0:
+            one(R0, i0, c0, y0, cols, dM, dC, pM, pC, a0)
+        else:
+            one(R1, i1, c1, y1, cols, dM, dC, pM, pC, a1)
+
+'''
+
+
 def _cache_dir() -> Path:
     base = os.environ.get("OCL_SIM_CACHE_DIR") or os.path.join(
         os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"),
@@ -115,13 +170,24 @@ def _cache_dir() -> Path:
 
 
 def _kernels(kd: int) -> ModuleType:
-    """The compiled kernels for half-bandwidth ``kd`` (generated, imported, memoised)."""
+    """The compiled substitution kernels for half-bandwidth ``kd`` (generated, memoised)."""
+    return _module(f"_ocl_sim_band_kd{kd}", _source(kd))
+
+
+def _step_kernels(kd: int, k: int) -> ModuleType:
+    """The compiled product-and-substitution kernels for half-bandwidth ``kd`` and rows of
+    ``k`` entries (:class:`RowProduct`; generated, memoised)."""
+    return _module(f"_ocl_sim_step_kd{kd}_k{k}", _product_source(kd, k))
+
+
+def _module(name: str, src: str) -> ModuleType:
+    """The generated module ``name`` of source ``src``: written to the cache folder and
+    imported (numba keeps its machine code there), or compiled in memory where the folder is
+    not writable."""
     with _lock:
-        mod = _modules.get(kd)
+        mod = _modules.get(name)
         if mod is not None:
             return mod
-        name = f"_ocl_sim_band_kd{kd}"
-        src = _source(kd)
         path = _cache_dir() / f"{name}.py"
         try:
             path.parent.mkdir(parents=True, exist_ok=True)
@@ -137,7 +203,7 @@ def _kernels(kd: int) -> ModuleType:
             mod = ModuleType(name)
             sys.modules[name] = mod
             exec(compile(src.replace("cache=True", "cache=False"), name, "exec"), mod.__dict__)  # noqa: S102
-        _modules[kd] = mod
+        _modules[name] = mod
         return mod
 
 
@@ -244,3 +310,73 @@ class CompiledSubstitution:
         else:
             self._one(b)
         return b
+
+    def solve_product(self, product: RowProduct, pM: FloatArray, pC: FloatArray, out: FloatArray):
+        """``out = A⁻¹ (M pM + C pC)`` (:class:`RowProduct`): each thread forms the rows of
+        the right-hand side its half needs as it substitutes them. The same numbers, to the
+        bit, as scipy's product followed by :meth:`solve_inplace`."""
+        mod = _step_kernels(self.kd, product.k)
+        kd, n, h, m = self.kd, self.n, self.half, self.margin
+        ell = product.cols, product.dM, product.dC, pM, pC
+        if self.parts is None:
+            w = self.whole
+            mod.one(*w.args, *ell, 0)
+            out[:] = w.y[kd : kd + n]
+            return out
+        p0, p1 = self.parts
+        if self._parallel():
+            try:
+                mod.two(*p0.args, 0, *p1.args, h - m, *ell)
+            finally:
+                _launch.release()
+        else:
+            mod.one(*p0.args, *ell, 0)
+            mod.one(*p1.args, *ell, h - m)
+        out[:h] = p0.y[kd : kd + h]
+        out[h:] = p1.y[kd + m : kd + m + n - h]
+        return out
+
+
+class RowProduct:
+    """``M p_M + C p_C`` row by row, for :meth:`CompiledSubstitution.solve_product`.
+
+    Each row keeps the columns where ``M`` or ``C`` has an entry (ascending, padded with the
+    row's own index and zero coefficients to the longest row's ``k``) and the coefficients of
+    both on them, stored ``(k, n)``. A row's sum runs over ``M``'s terms and then ``C``'s in
+    ascending column, as scipy's CSR product of ``[M C]`` does; the terms of the union that one
+    matrix lacks add an exact zero.
+
+    Parameters
+    ----------
+    indptr, indices, data
+        ``S = [M C]`` in CSR with sorted indices, shape ``(n, 2 n)``.
+    n
+        Rows (and columns of each block).
+    """
+
+    #: Longest row for which kernels are generated (the solver's lines have 5 or 6).
+    MAX_ENTRIES = 24
+
+    def __init__(self, indptr, indices, data, n: int) -> None:
+        rows = np.repeat(np.arange(n), np.diff(indptr))
+        col = np.asarray(indices, dtype=np.int64)
+        in_m = col < n
+        col_line = np.where(in_m, col, col - n)
+        key = np.unique(rows * (n + 1) + col_line)  # the union, sorted by row and column
+        u_row, u_col = key // (n + 1), key % (n + 1)
+        count = np.bincount(u_row, minlength=n)
+        self.k = int(count.max(initial=1))
+        self.n = n
+        pos = np.arange(key.size) - np.repeat(np.cumsum(count) - count, count)
+        self.cols = np.repeat(np.arange(n, dtype=np.int32)[None, :], self.k, axis=0)
+        self.cols[pos, u_row] = u_col
+        self.dM = np.zeros((self.k, n))
+        self.dC = np.zeros((self.k, n))
+        at = np.searchsorted(key, rows * (n + 1) + col_line)
+        self.dM[pos[at[in_m]], rows[in_m]] = data[in_m]
+        self.dC[pos[at[~in_m]], rows[~in_m]] = data[~in_m]
+
+    @property
+    def usable(self) -> bool:
+        """Whether kernels are generated for rows this long."""
+        return self.k <= self.MAX_ENTRIES

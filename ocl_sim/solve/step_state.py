@@ -19,6 +19,7 @@ from ocl_sim.solve.active_set import ActiveSet
 from ocl_sim.solve.banded import BandedCholesky, ColumnCache
 from ocl_sim.solve.chain import ChainElements
 from ocl_sim.solve.contact import ContactTrack
+from ocl_sim.solve.kernels import CompiledSubstitution, RowProduct
 from ocl_sim.solve.line_system import LineSystem, PantographStack
 from ocl_sim.solve.settings import HHTCoefficients
 
@@ -36,7 +37,10 @@ class StepConstants:
     ``with_velocity`` (keep ``v`` current in the fast scheme, for a monitor).
     Line: ``n`` unknowns, ``ground``, the factor of the effective matrix, its ``cache``, the
     small system ``aset``, ``S = [M C (K)]`` in CSR arrays and ``u_rest`` (response to the
-    rest load of droppers slack at rest, or ``None``).
+    rest load of droppers slack at rest, or ``None``); in the fast scheme with the compiled
+    kernels, ``compiled`` (the factor's compiled substitution) and ``product`` (``S`` row by
+    row): the predictor's product and substitution in one call
+    (:meth:`~ocl_sim.solve.kernels.CompiledSubstitution.solve_product`), else ``None``.
     Pantographs: the stack ``pant``, the effective matrix ``Ap``, its inverse and the inverse's
     head rows and columns, the chain elements (``None`` without any), the unit head loads, and
     ``head_extra``: the extra head force at every instant, ``(n_steps + 1, n_p)`` [N], or
@@ -85,6 +89,8 @@ class StepConstants:
     shape_all: FloatArray
     height_all: FloatArray
     head_extra: FloatArray | None = None
+    compiled: CompiledSubstitution | None = None
+    product: RowProduct | None = None
 
     @classmethod
     def build(
@@ -112,6 +118,12 @@ class StepConstants:
         head_loads = np.zeros((pant.n, n_p))
         head_loads[pant.heads, np.arange(n_p)] = -w
         pair_pant = track.pair_pantograph
+        compiled = factor.compiled() if alpha == 0.0 else None
+        product = None
+        if compiled is not None:
+            product = RowProduct(S.indptr, S.indices, S.data, n)
+            if not product.usable:
+                compiled = product = None
         return cls(
             coef=coef,
             dt=coef.dt,
@@ -153,6 +165,8 @@ class StepConstants:
             shape_all=track.shape,
             height_all=np.nan_to_num(track.static_height_m),
             head_extra=head_extra,
+            compiled=compiled,
+            product=product,
         )
 
 

@@ -62,14 +62,18 @@ def _line_predictor(c: StepConstants, s: StepState, ue: FloatArray) -> None:
     """``ue = A⁻¹ (S pbuf − α·(last step's nonlinear force))`` (+ ``u_rest``), in place."""
     n, alpha = c.n, c.alpha
     ue_n = ue[:n]
-    if not c.fast:
-        _predictor(c, s)
-    ue_n[:] = 0.0
-    csr_matvec(n, c.S_ncol, c.S_indptr, c.S_indices, c.S_data, s.pbuf, ue_n)
-    if alpha != 0.0 and s.prev_dofs.size:
-        ue[s.prev_dofs] -= alpha * s.prev_coef
-    ue[c.ground] = 0.0
-    c.factor.solve_inplace(ue_n)
+    if c.product is not None:  # fast scheme, compiled: product and substitution in one call
+        ue[c.ground] = 0.0
+        c.compiled.solve_product(c.product, s.pM, s.pC, ue_n)
+    else:
+        if not c.fast:
+            _predictor(c, s)
+        ue_n[:] = 0.0
+        csr_matvec(n, c.S_ncol, c.S_indptr, c.S_indices, c.S_data, s.pbuf, ue_n)
+        if alpha != 0.0 and s.prev_dofs.size:
+            ue[s.prev_dofs] -= alpha * s.prev_coef
+        ue[c.ground] = 0.0
+        c.factor.solve_inplace(ue_n)
     if c.u_rest is not None:
         ue_n += c.u_rest
 

@@ -106,7 +106,7 @@ def test_an_unwritable_cache_folder_compiles_in_memory(tmp_path, monkeypatch):
     blocker.write_text("not a folder", encoding="utf-8")
     monkeypatch.setenv("OCL_SIM_CACHE_DIR", str(blocker / "sub"))
     kd = 2  # a half-bandwidth no other test compiles
-    monkeypatch.delitem(kernels._modules, kd, raising=False)
+    monkeypatch.delitem(kernels._modules, f"_ocl_sim_band_kd{kd}", raising=False)
     n = 600
     rng = np.random.default_rng(6)
     ab = np.zeros((kd + 1, n), order="F")
@@ -145,3 +145,61 @@ def test_a_passage_with_the_kernels_agrees_with_one_without(equilibrium, monkeyp
     assert np.isfinite(with_kernels).all() and with_kernels.size > 300
     # round-off grown over 400 steps of a contact problem: still ten digits of the force
     np.testing.assert_allclose(with_kernels, without, rtol=0, atol=1e-9 * np.abs(without).max())
+
+
+def _product_and_substitution(line, M, C):
+    """``A⁻¹ (M pM + C pC)`` by scipy's CSR product of ``[M C]`` and the substitution, and by
+    the compiled product-and-substitution, for one random right-hand side."""
+    f = BandedCholesky(_effective(line))
+    S = sp.hstack([M, C]).tocsr()
+    S.sum_duplicates()
+    n = f.n
+    rng = np.random.default_rng(8)
+    pM, pC = rng.standard_normal(n), rng.standard_normal(n)
+    ref = S @ np.concatenate([pM, pC])
+    f.solve_inplace(ref)
+    product = kernels.RowProduct(S.indptr, S.indices, S.data, n)
+    assert product.usable
+    out = np.empty(n)
+    f.compiled().solve_product(product, pM, pC, out)
+    return f, product, pM, pC, ref, out
+
+
+def test_the_product_and_substitution_in_one_call_is_the_two_steps_to_the_bit(line):
+    f, product, pM, pC, ref, out = _product_and_substitution(line, line.M, line.C)
+    assert f.compiled().split
+    # the row sums run in the CSR product's order and the substitution is the same kernel's:
+    # not only round-off close, the same numbers (the pinned validation relies on it)
+    assert np.array_equal(out, ref)
+    f.compiled().threads = 1  # the halves one after the other
+    serial = np.empty(f.n)
+    f.compiled().solve_product(product, pM, pC, serial)
+    assert np.array_equal(serial, ref)
+
+
+def test_the_product_takes_the_union_of_the_two_patterns(line):
+    # C with another pattern than M (the diagonal and entries two rows apart, where M has
+    # none on a line of one wire): every entry of both enters the sum
+    n = line.n
+    C = sp.diags([np.linspace(1.0, 2.0, n), np.full(n - 2, 0.3), np.full(n - 2, 0.3)], [0, -2, 2])
+    C = C.tocsr()
+    f, product, _, _, ref, out = _product_and_substitution(line, line.M, C)
+    union = (abs(sp.csr_matrix(line.M)) + abs(C)).tocsr()
+    union.eliminate_zeros()
+    assert product.k == int(np.diff(union.indptr).max())
+    np.testing.assert_allclose(out, ref, rtol=0, atol=ROUND_OFF * np.abs(ref).max())
+
+
+def test_the_product_and_substitution_on_one_chain(line):
+    f = BandedCholesky(_effective(line))
+    S = sp.hstack([line.M, line.C]).tocsr()
+    S.sum_duplicates()
+    whole = kernels.CompiledSubstitution(f._band, f.factor, None)  # never split
+    product = kernels.RowProduct(S.indptr, S.indices, S.data, f.n)
+    rng = np.random.default_rng(9)
+    pM, pC = rng.standard_normal(f.n), rng.standard_normal(f.n)
+    ref = S @ np.concatenate([pM, pC])
+    whole.solve_inplace(ref)
+    out = np.empty(f.n)
+    whole.solve_product(product, pM, pC, out)
+    assert np.array_equal(out, ref)
