@@ -69,7 +69,6 @@ class ActiveSet:
         self.drop_coef[:, 1] = -1.0
         self.iterations = 0
         self._struct: dict[bytes, tuple] = {}
-        self._struct_evictions: dict[bytes, int] = {}
         self._pairs: tuple[NDArray[np.intp] | None, int] = (None, 0)
         self._row_cache: dict[int, NDArray[np.intp]] = {}
         self._diag_cache: dict[int, tuple] = {}
@@ -221,18 +220,20 @@ class ActiveSet:
         return d
 
     def _structure(self, rdofs: NDArray[np.intp]):
-        """DOFs involved, column of each entry, cache slots and ``(A⁻¹)[D, D]`` (memoised)."""
+        """DOFs involved, column of each entry, cache slots and ``(A⁻¹)[D, D]`` (memoised with
+        the cache's eviction count at which it was last found valid)."""
         key = rdofs.tobytes()
         hit = self._struct.get(key)
         cache = self.cache
         if hit is not None:
-            D, cols, slots, X = hit
-            if self._struct_evictions.get(key) == cache.evictions or np.array_equal(
+            D, cols, slots, X, evictions = hit
+            if evictions == cache.evictions or np.array_equal(
                 cache.owner[slots], D
             ):  # no column evicted since, or not these
-                self._struct_evictions[key] = cache.evictions
+                if evictions != cache.evictions:
+                    self._struct[key] = (D, cols, slots, X, cache.evictions)
                 cache.used[slots] = cache.clock
-                return hit
+                return D, cols, slots, X
         flat = rdofs.ravel().tolist()
         uniq = sorted(set(flat) - {self.ground})
         where = {d: j for j, d in enumerate(uniq)}
@@ -244,10 +245,8 @@ class ActiveSet:
         X = 0.5 * (X + X.T)
         if len(self._struct) > 4096:
             self._struct.clear()
-            self._struct_evictions.clear()
-        hit = self._struct[key] = (D, cols, slots, X)
-        self._struct_evictions[key] = cache.evictions
-        return hit
+        self._struct[key] = (D, cols, slots, X, cache.evictions)
+        return D, cols, slots, X
 
     def _elong(self, u: NDArray[np.float64], idx: NDArray[np.intp]) -> NDArray[np.float64]:
         return u[self.up[idx]] - u[self.low[idx]]

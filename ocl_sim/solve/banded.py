@@ -25,7 +25,6 @@ from scipy.linalg import lapack
 from scipy.linalg.blas import daxpy
 
 from ocl_sim.solve import kernels
-from ocl_sim.solve.kernels import CompiledSubstitution
 
 __all__ = ["BandedCholesky", "ColumnCache", "ColumnCacheFullError", "WINDOW_TOLERANCE"]
 
@@ -64,8 +63,8 @@ class BandedCholesky:
         self.n = n
         self.kd = kd
         self.factor = np.asfortranarray(cb)
-        self._band = ab  # A itself, for the compiled substitution's blocks (built on first use)
-        self._compiled: CompiledSubstitution | None = None
+        self._band: NDArray[np.float64] | None = ab  # A, for the compiled substitution's blocks
+        self._compiled: kernels.CompiledSubstitution | None = None
         self._compiled_tried = False
 
     def solve(self, b: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -89,7 +88,7 @@ class BandedCholesky:
         x, _ = lapack.dpbtrs(self.factor, b, lower=1, overwrite_b=1)
         return x
 
-    def compiled(self) -> CompiledSubstitution | None:
+    def compiled(self) -> kernels.CompiledSubstitution | None:
         """The compiled substitution of this matrix (built on first use), or None where the
         kernels are off or the matrix is small (:mod:`ocl_sim.solve.kernels`)."""
         if not self._compiled_tried:
@@ -98,6 +97,7 @@ class BandedCholesky:
                 self._compiled = kernels.CompiledSubstitution(
                     self._band, self.factor, self.split_margin()
                 )
+            self._band = None  # the blocks are factorised: A itself is no longer needed
         return self._compiled
 
     def split_margin(self) -> int | None:

@@ -24,11 +24,11 @@ it inside the forward substitution, from the rows of :class:`RowProduct`, in sci
 (the same sum to the bit): the product is shared by the two threads and the right-hand side is
 never written out and read back.
 
-The kernels' source is generated for each ``kd`` (and row length) and compiled on first use; where the cache
-folder (``$OCL_SIM_CACHE_DIR``, else ``~/.cache/ocl-sim``) is writable, numba keeps the
-machine code there, so later processes load it (≈ 0.6 s with numba's start, against ≈ 3 s to
-compile). ``OCL_SIM_COMPILED=0`` turns
-the kernels off (LAPACK throughout; results agree to round-off).
+The kernels' source is generated for each ``kd`` (and row length) and compiled on first
+use; where the cache folder (``$OCL_SIM_CACHE_DIR``, else ``~/.cache/ocl-sim``) is writable,
+numba keeps the machine code there, so later processes load it (≈ 0.6 s with numba's start,
+against ≈ 3 s to compile). ``OCL_SIM_COMPILED=0`` turns the kernels off (LAPACK and scipy's
+product throughout; results agree to round-off).
 The threads are :func:`threads`: at most 2, at most ``numba.get_num_threads()`` (worker
 processes of a batch get ``NUMBA_NUM_THREADS=1``: there the cores go to the processes), and one
 thread at a time per process launches the two-thread kernel. Where it cannot, the two halves
@@ -245,7 +245,8 @@ class CompiledSubstitution:
         kd, n = factor.shape[0] - 1, factor.shape[1]
         self.kd, self.n = kd, n
         self.kernels = _kernels(kd)
-        self.whole = _Part(factor, kd)
+        self._factor = factor
+        self._whole: _Part | None = None
         self.parts: tuple[_Part, _Part] | None = None
         self.half = n // 2
         self.margin = split_margin
@@ -262,6 +263,14 @@ class CompiledSubstitution:
                 self.parts = (blocks[0], blocks[1])
                 if not self._split_agrees(factor):
                     self.parts = None
+
+    @property
+    def whole(self) -> _Part:
+        """The whole factor in the kernels' layout (built on first use: not needed where the
+        substitution is split)."""
+        if self._whole is None:
+            self._whole = _Part(self._factor, self.kd)
+        return self._whole
 
     @property
     def split(self) -> bool:
