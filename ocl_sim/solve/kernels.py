@@ -7,6 +7,11 @@ here are row-oriented and unrolled for the factor's half-bandwidth ``kd``: row `
 ``L y = b`` is ``y_i = (b_i − Σ_{k ≥ 2} L_{i,i−k} y_{i−k} − L_{i,i−1} y_{i−1}) / L_ii`` with the
 reciprocal of the diagonal kept and the term of the newest unknown added last, so the chain of
 dependent operations from row to row is one multiply-add and one multiply (≈ 6 ns per row).
+Rows whose band is narrower than ``kd`` over long runs (all but the overlaps of a line of
+several tension lengths, where two wires share the band) run a kernel unrolled for the
+narrower width :func:`lower_level`: the terms it leaves out are exact zeros, so the numbers are
+the same to the bit, and it reads half the coefficients (:mod:`ocl_sim.solve.kernel_source`,
+which generates the kernels' source).
 
 **Two halves on two cores.** A column of the inverse of the *effective* matrix of an implicit
 step decays geometrically away from the diagonal (the mass term dominates,
@@ -49,6 +54,8 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.linalg import lapack
 
+from ocl_sim.solve import kernel_source
+
 __all__ = ["CompiledSubstitution", "RowProduct", "available", "threads"]
 
 FloatArray = NDArray[np.float64]
@@ -75,92 +82,6 @@ def threads() -> int:
     return max(1, min(2, int(numba.get_num_threads())))
 
 
-def _source(kd: int) -> str:
-    far_f = " + ".join(f"R[i, {k}] * y[p - {k + 1}]" for k in range(kd - 1, 0, -1)) or "0.0"
-    far_b = " + ".join(f"cb[{k}, j] * y[j + {k}]" for k in range(kd, 1, -1)) or "0.0"
-    return f'''"""Substitution kernels, half-bandwidth {kd} (generated: ocl_sim.solve.kernels)."""
-import numba
-
-
-@numba.njit(boundscheck=False, nogil=True, cache=True)
-def forward(R, invd, y):
-    for i in range(invd.size):
-        p = {kd} + i
-        y[p] = (y[p] - ({far_f}) - R[i, 0] * y[p - 1]) * invd[i]
-
-
-@numba.njit(boundscheck=False, nogil=True, cache=True)
-def backward(cb, invd, y):
-    for j in range(invd.size - 1, -1, -1):
-        y[j] = (y[j] - ({far_b}) - cb[1, j] * y[j + 1]) * invd[j]
-
-
-@numba.njit(boundscheck=False, nogil=True, cache=True)
-def one(R, invd, cb, y):
-    forward(R, invd, y)
-    backward(cb, invd, y[{kd}:])
-
-
-@numba.njit(parallel=True, nogil=True, cache=True)
-def two(R0, i0, c0, y0, R1, i1, c1, y1):
-    for t in numba.prange(2):
-        if t == 0:
-            one(R0, i0, c0, y0)
-        else:
-            one(R1, i1, c1, y1)
-
-'''
-
-
-def _product_source(kd: int, k: int) -> str:
-    """Kernels of ``x = A⁻¹ (M p_M + C p_C)``: the forward substitution computes each row's
-    right-hand side from the :class:`RowProduct` arrays as it reaches the row, in the order of
-    scipy's CSR product of ``[M C]`` (so the sum is the same to the bit)."""
-    far_f = " + ".join(f"R[i, {j}] * y[p - {j + 1}]" for j in range(kd - 1, 0, -1)) or "0.0"
-    far_b = " + ".join(f"cb[{j}, r] * y[r + {j}]" for j in range(kd, 1, -1)) or "0.0"
-    cols = "; ".join(f"c{j} = cols[{j}, g]" for j in range(k))
-    terms = [f"s += dM[{j}, g] * pM[c{j}]" for j in range(k)]
-    terms += [f"s += dC[{j}, g] * pC[c{j}]" for j in range(k)]
-    body = "\n        ".join(terms)
-    return f'''"""Product and substitution kernels, half-bandwidth {kd}, rows of {k} entries
-(generated: ocl_sim.solve.kernels)."""
-import numba
-
-
-@numba.njit(boundscheck=False, nogil=True, cache=True)
-def forward(R, invd, y, cols, dM, dC, pM, pC, a):
-    for i in range(invd.size):
-        g = a + i
-        {cols}
-        s = 0.0
-        {body}
-        p = {kd} + i
-        y[p] = (s - ({far_f}) - R[i, 0] * y[p - 1]) * invd[i]
-
-
-@numba.njit(boundscheck=False, nogil=True, cache=True)
-def backward(cb, invd, y):
-    for r in range(invd.size - 1, -1, -1):
-        y[r] = (y[r] - ({far_b}) - cb[1, r] * y[r + 1]) * invd[r]
-
-
-@numba.njit(boundscheck=False, nogil=True, cache=True)
-def one(R, invd, cb, y, cols, dM, dC, pM, pC, a):
-    forward(R, invd, y, cols, dM, dC, pM, pC, a)
-    backward(cb, invd, y[{kd}:])
-
-
-@numba.njit(parallel=True, nogil=True, cache=True)
-def two(R0, i0, c0, y0, a0, R1, i1, c1, y1, a1, cols, dM, dC, pM, pC):
-    for t in numba.prange(2):
-        if t == 0:
-            one(R0, i0, c0, y0, cols, dM, dC, pM, pC, a0)
-        else:
-            one(R1, i1, c1, y1, cols, dM, dC, pM, pC, a1)
-
-'''
-
-
 def _cache_dir() -> Path:
     base = os.environ.get("OCL_SIM_CACHE_DIR") or os.path.join(
         os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"),
@@ -169,15 +90,10 @@ def _cache_dir() -> Path:
     return Path(base) / f"kernels-numba-{numba.__version__}"
 
 
-def _kernels(kd: int) -> ModuleType:
-    """The compiled substitution kernels for half-bandwidth ``kd`` (generated, memoised)."""
-    return _module(f"_ocl_sim_band_kd{kd}", _source(kd))
-
-
-def _step_kernels(kd: int, k: int) -> ModuleType:
-    """The compiled product-and-substitution kernels for half-bandwidth ``kd`` and rows of
-    ``k`` entries (:class:`RowProduct`; generated, memoised)."""
-    return _module(f"_ocl_sim_step_kd{kd}_k{k}", _product_source(kd, k))
+def _kernels(kd: int, lo: int, k: int = 0) -> ModuleType:
+    """The compiled kernels for half-bandwidth ``kd``, lower level ``lo`` and product rows of
+    ``k`` entries (0: none; :mod:`ocl_sim.solve.kernel_source`), generated and memoised."""
+    return _module(f"_ocl_sim_band_kd{kd}_lo{lo}_k{k}", kernel_source.source(kd, lo, k))
 
 
 def _module(name: str, src: str) -> ModuleType:
@@ -208,22 +124,98 @@ def _module(name: str, src: str) -> ModuleType:
 
 
 class _Part:
-    """One independent substitution: the factor of a diagonal block in the kernels' layout."""
+    """One independent substitution: the factor of a diagonal block in the kernels' layout.
 
-    def __init__(self, cb: FloatArray, kd: int) -> None:
+    The rows are cut into segments (:mod:`ocl_sim.solve.kernel_source`): runs of at least
+    :data:`MIN_SEGMENT_ROWS` rows whose band in the factor is at most ``lo`` wide (level 0),
+    the others at ``kd`` (level 1); separately for the forward sweep (the row's band) and the
+    backward one (the column's). Each level's coefficients are stored row after row:
+    ``Rlo/Rhi[q, k] = L[i, i − 1 − k]``, ``Clo/Chi[q, k] = L[r + 1 + k, r]``.
+    """
+
+    def __init__(self, cb: FloatArray, kd: int, lo: int) -> None:
         if cb.shape[0] < kd + 1:  # a block of smaller half-bandwidth: pad with zeros
             cb = np.vstack([cb, np.zeros((kd + 1 - cb.shape[0], cb.shape[1]))])
-        self.cb = np.asfortranarray(cb)
         m = cb.shape[1]
         self.invd = 1.0 / cb[0]
-        self.R = np.zeros((m, kd))  # R[i, k] = L[i, i − 1 − k]
+        R = np.zeros((m, kd))  # R[i, k] = L[i, i − 1 − k]
         for k in range(kd):
-            self.R[k + 1 :, k] = cb[k + 1, : m - k - 1]
+            R[k + 1 :, k] = cb[k + 1, : m - k - 1]
+        C = np.ascontiguousarray(cb[1:].T)  # C[r, k] = L[r + 1 + k, r]
+        self.Rlo, self.Rhi, self.fseg = _levels(R, lo)
+        self.Clo, self.Chi, self.bseg = _levels(C, lo)
         self.y = np.zeros(m + 2 * kd)  # kd zeros before and after the unknowns
 
     @property
     def args(self) -> tuple:
-        return self.R, self.invd, self.cb, self.y
+        return self.Rlo, self.Rhi, self.fseg, self.Clo, self.Chi, self.bseg, self.invd, self.y
+
+
+#: Shortest run of narrow rows substituted by the narrow kernel (a switch costs a few rows).
+MIN_SEGMENT_ROWS = 16
+#: Width below which a row costs no less (the kernels wait on the chain from row to row: rows of
+#: 4 to 9 terms took 191–221 µs per 18 000, of 17 terms 423 µs, docs/benchmarks.md).
+LATENCY_WIDTH = 8
+
+
+def _band_width(T: FloatArray) -> NDArray[np.intp]:
+    """Terms of each row of ``T`` up to its last nonzero (``T[q, k]``, ``k`` the distance)."""
+    nz = T != 0.0
+    last = T.shape[1] - np.argmax(nz[:, ::-1], axis=1)
+    return np.where(nz.any(axis=1), last, 0)
+
+
+def lower_level(cb: FloatArray) -> int:
+    """The narrower kernel's width for a factor (``cb`` in band storage): the ``lo`` whose
+    segments (:func:`_levels`) cost least, a row counting ``max(width, LATENCY_WIDTH)`` and a
+    segment :data:`MIN_SEGMENT_ROWS` rows (``kd`` itself where no narrower one pays). Only the
+    time depends on it: every level gives the same numbers."""
+    kd, m = cb.shape[0] - 1, cb.shape[1]
+    R = np.zeros((m, kd))
+    for k in range(kd):
+        R[k + 1 :, k] = cb[k + 1, : m - k - 1]
+    width = _band_width(R)
+    best, best_cost = kd, None
+    for lo in range(kd, 0, -1):  # the widest first: a tie keeps one level
+        narrow = _narrow(width, lo, kd)
+        segments = 1 + int(np.count_nonzero(np.diff(narrow.astype(np.int8))))
+        rows = np.where(narrow, max(lo, LATENCY_WIDTH), max(kd, LATENCY_WIDTH)).sum()
+        cost = int(rows) + MIN_SEGMENT_ROWS * segments
+        if best_cost is None or cost < best_cost:
+            best, best_cost = lo, cost
+    return best
+
+
+def _narrow(width: NDArray[np.intp], lo: int, kd: int) -> NDArray[np.bool_]:
+    """Rows run by the narrow kernel: runs of at least :data:`MIN_SEGMENT_ROWS` rows of at
+    most ``lo`` terms."""
+    narrow = width <= lo if lo < kd else np.zeros(width.size, dtype=bool)
+    edges = np.flatnonzero(np.diff(narrow.astype(np.int8))) + 1
+    starts, ends = np.r_[0, edges], np.r_[edges, width.size]
+    for a, b in zip(starts.tolist(), ends.tolist(), strict=True):
+        if narrow[a] and b - a < MIN_SEGMENT_ROWS:
+            narrow[a:b] = False
+    return narrow
+
+
+def _levels(T: FloatArray, lo: int):
+    """``T``'s rows cut into segments of the narrow (level 0) and the full width (level 1):
+    the narrow level's and the full level's coefficients and the table ``[start, end, level,
+    offset]`` of the segments."""
+    m, kd = T.shape
+    narrow = _narrow(_band_width(T), lo, kd)
+    edges = np.flatnonzero(np.diff(narrow.astype(np.int8))) + 1
+    starts, ends = np.r_[0, edges], np.r_[edges, m]
+    level = np.where(narrow[starts], 0, 1)
+    offset = np.zeros(starts.size, dtype=np.int64)
+    for lv in (0, 1):
+        sel = level == lv
+        sizes = (ends - starts)[sel]
+        offset[sel] = np.cumsum(sizes) - sizes
+    seg = np.stack([starts, ends, level, offset], axis=1).astype(np.int64)
+    Tlo = np.ascontiguousarray(T[narrow, :lo]) if lo < kd else np.zeros((0, lo))
+    Thi = np.ascontiguousarray(T[~narrow])
+    return Tlo, Thi, seg
 
 
 class CompiledSubstitution:
@@ -244,7 +236,8 @@ class CompiledSubstitution:
     def __init__(self, ab: FloatArray, factor: FloatArray, split_margin: int | None) -> None:
         kd, n = factor.shape[0] - 1, factor.shape[1]
         self.kd, self.n = kd, n
-        self.kernels = _kernels(kd)
+        self.lo = lower_level(factor)
+        self.kernels = _kernels(kd, self.lo)
         self._factor = factor
         self._whole: _Part | None = None
         self.parts: tuple[_Part, _Part] | None = None
@@ -258,7 +251,7 @@ class CompiledSubstitution:
                 cb, info = lapack.dpbtrf(np.asfortranarray(ab[:, a:b]), lower=1)
                 if info != 0:
                     break
-                blocks.append(_Part(cb, kd))
+                blocks.append(_Part(cb, kd, self.lo))
             if len(blocks) == 2:
                 self.parts = (blocks[0], blocks[1])
                 if not self._split_agrees(factor):
@@ -269,7 +262,7 @@ class CompiledSubstitution:
         """The whole factor in the kernels' layout (built on first use: not needed where the
         substitution is split)."""
         if self._whole is None:
-            self._whole = _Part(self._factor, self.kd)
+            self._whole = _Part(self._factor, self.kd, self.lo)
         return self._whole
 
     @property
@@ -324,7 +317,7 @@ class CompiledSubstitution:
         """``out = A⁻¹ (M pM + C pC)`` (:class:`RowProduct`): each thread forms the rows of
         the right-hand side its half needs as it substitutes them. The same numbers, to the
         bit, as scipy's product followed by :meth:`solve_inplace`."""
-        mod = _step_kernels(self.kd, product.k)
+        mod = _kernels(self.kd, self.lo, product.k)
         kd, n, h, m = self.kd, self.n, self.half, self.margin
         ell = product.cols, product.dM, product.dC, pM, pC
         if self.parts is None:
@@ -377,7 +370,7 @@ class RowProduct:
         self.k = int(count.max(initial=1))
         self.n = n
         pos = np.arange(key.size) - np.repeat(np.cumsum(count) - count, count)
-        self.cols = np.repeat(np.arange(n, dtype=np.int32)[None, :], self.k, axis=0)
+        self.cols = np.repeat(np.arange(n, dtype=np.uint32)[None, :], self.k, axis=0)
         self.cols[pos, u_row] = u_col
         self.dM = np.zeros((self.k, n))
         self.dC = np.zeros((self.k, n))

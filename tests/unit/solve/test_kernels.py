@@ -203,3 +203,51 @@ def test_the_product_and_substitution_on_one_chain(line):
     out = np.empty(f.n)
     whole.solve_product(product, pM, pC, out)
     assert np.array_equal(out, ref)
+
+
+def _overlap_like_band(n: int = 6000, kd: int = 12) -> tuple[np.ndarray, np.ndarray]:
+    """An SPD band matrix (lower storage) of half-bandwidth ``kd`` only on two runs of rows
+    (like the overlaps of a line of several tension lengths) and 4 elsewhere, with its factor."""
+    rng = np.random.default_rng(11)
+    ab = np.zeros((kd + 1, n), order="F")
+    ab[0] = 8.0 + rng.random(n)
+    ab[1:5] = 0.4 * (rng.random((4, n)) - 0.5)
+    for a, b in ((2000, 2600), (4000, 4300)):
+        ab[5:, a:b] = 0.2 * (rng.random((kd - 4, b - a)) - 0.5)
+    ab[:, -kd:] = np.where(
+        np.arange(kd + 1)[:, None] + np.arange(n - kd, n)[None, :] < n, ab[:, -kd:], 0
+    )
+    cb, info = lapack.dpbtrf(ab.copy(order="F"), lower=1)
+    assert info == 0
+    return ab, np.asfortranarray(cb)
+
+
+def test_rows_of_a_narrower_band_run_the_narrower_kernel_with_the_same_numbers(monkeypatch):
+    ab, cb = _overlap_like_band()
+    kd, n = cb.shape[0] - 1, cb.shape[1]
+    segmented = kernels.CompiledSubstitution(ab, cb, None)
+    assert segmented.lo < kd  # the rows outside the runs go to the narrower kernel
+    part = segmented.whole
+    for seg, narrow in ((part.fseg, part.Rlo), (part.bseg, part.Clo)):
+        assert seg[0, 0] == 0 and seg[-1, 1] == n and (seg[1:, 0] == seg[:-1, 1]).all()
+        assert set(seg[:, 2].tolist()) == {0, 1}
+        runs = seg[seg[:, 2] == 0]
+        assert (runs[:, 1] - runs[:, 0] >= kernels.MIN_SEGMENT_ROWS).all()
+        assert narrow.shape[0] == int((runs[:, 1] - runs[:, 0]).sum())
+    monkeypatch.setattr(kernels, "lower_level", lambda cb: cb.shape[0] - 1)
+    one_level = kernels.CompiledSubstitution(ab, cb, None)
+    assert one_level.lo == kd and one_level.whole.Rlo.shape[0] == 0
+    b = np.random.default_rng(12).standard_normal(n)
+    x = segmented.solve_inplace(b.copy())
+    # the terms the narrower kernel leaves out are exact zeros: the same numbers to the bit
+    assert np.array_equal(x, one_level.solve_inplace(b.copy()))
+    ref, _ = lapack.dpbtrs(cb, b.copy(), lower=1)
+    assert np.abs(x - ref).max() <= ROUND_OFF * np.abs(ref).max()
+    # and with the product formed in the forward sweep
+    M = sp.diags([np.full(n, 2.0), np.full(n - 1, 0.5), np.full(n - 1, 0.5)], [0, -1, 1])
+    S = sp.hstack([M, sp.diags(np.linspace(1.0, 3.0, n))]).tocsr()
+    S.sum_duplicates()
+    product = kernels.RowProduct(S.indptr, S.indices, S.data, n)
+    pM, pC = np.random.default_rng(13).standard_normal((2, n))
+    ref = one_level.solve_inplace(S @ np.concatenate([pM, pC]))
+    assert np.array_equal(segmented.solve_product(product, pM, pC, np.empty(n)), ref)

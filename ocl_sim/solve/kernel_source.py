@@ -1,0 +1,108 @@
+"""Source of the compiled substitution kernels, generated for :mod:`ocl_sim.solve.kernels`.
+
+One module per factor half-bandwidth ``kd``, lower level ``lo`` and row length ``k`` of the
+product (0: none). Its rows are substituted in *segments*: a segment of level 0 holds rows whose
+band in the factor is at most ``lo`` wide and runs a kernel unrolled for ``lo`` terms, a segment
+of level 1 runs the kernel for ``kd`` (on the overlaps of a line of several tension lengths,
+where two contact wires share the band, ``kd`` is twice the plain line's). The terms a kernel
+of ``kd`` would add beyond a row's band are exact zeros, and the remaining ones are added in the
+same order, so both give the same numbers to the bit; the narrower kernel reads and multiplies
+fewer of them.
+
+Row ``i`` of ``L y = b`` is ``y_i = (b_i − Σ_{k ≥ 2} L_{i,i−k} y_{i−k} − L_{i,i−1} y_{i−1}) / L_ii``
+with the reciprocal of the diagonal kept and the newest unknown's term added last (the chain of
+dependent operations from row to row is one multiply-add and one multiply), and row ``r`` of
+``Lᵀ x = y`` the same with the column of ``L`` below ``r``. With a product, each row's ``b_i`` is
+``Σ_j M_ij pM_j + Σ_j C_ij pC_j`` over the row of :class:`~ocl_sim.solve.kernels.RowProduct`,
+in scipy's CSR order of ``[M C]`` (the same sum to the bit).
+"""
+
+from __future__ import annotations
+
+__all__ = ["source"]
+
+
+def _far(row: str, level: int, at: str) -> str:
+    """``T[row, level−1]·z[at level] + … + T[row, 1]·z[at 2]`` (``at``: ``"p - "`` forward,
+    ``"r + "`` backward), the farthest term first."""
+    terms = [f"T[{row}, {j}] * z[{at}{j + 1}]" for j in range(level - 1, 0, -1)]
+    return " + ".join(terms) or "0.0"
+
+
+def _sweep_forward(level: int, name: str, k: int) -> str:
+    # views from the segment's first row: the indices of the loop are then provably
+    # non-negative, and numba drops its checks for negative ones
+    far = _far("i", level, "p - ")
+    lines = [f"T = {name}[off:]", "z = y[a0:]", "iv = invd[a0:b0]"]
+    if k:
+        lines += ["cs = cols[:, a + a0:]", "ms = dM[:, a + a0:]", "ns = dC[:, a + a0:]"]
+    lines += ["for i in range(iv.size):", "    p = KD + i"]
+    if k:
+        lines.append("    " + "; ".join(f"c{j} = cs[{j}, i]" for j in range(k)))
+        lines.append("    s = 0.0")
+        lines += [f"    s += ms[{j}, i] * pM[c{j}]" for j in range(k)]
+        lines += [f"    s += ns[{j}, i] * pC[c{j}]" for j in range(k)]
+    rhs = "s" if k else "z[p]"
+    lines.append(f"    z[p] = ({rhs} - ({far}) - T[i, 0] * z[p - 1]) * iv[i]")
+    return "".join(f"            {line}\n" for line in lines)
+
+
+def _sweep_backward(level: int, name: str) -> str:
+    far = _far("r", level, "r + ")
+    lines = [
+        f"T = {name}[off:]",
+        "z = y[a0:]",
+        "iv = invd[a0:b0]",
+        "for r in range(iv.size - 1, -1, -1):",
+        f"    z[r] = (z[r] - ({far}) - T[r, 0] * z[r + 1]) * iv[r]",
+    ]
+    return "".join(f"            {line}\n" for line in lines)
+
+
+def source(kd: int, lo: int, k: int) -> str:
+    """The kernels' module for half-bandwidth ``kd``, lower level ``lo`` and product rows of
+    ``k`` entries (``k = 0``: the plain substitution of a given right-hand side)."""
+    extra = ", cols, dM, dC, pM, pC, a" if k else ""
+    part = "Rlo, Rhi, fseg, Clo, Chi, bseg, invd, y"
+    p0, p1 = (", ".join(f"{x}{t}" for x in part.split(", ")) for t in "01")
+    tail = ", cols, dM, dC, pM, pC" if k else ""
+    two_args = f"{p0}, {'a0, ' if k else ''}{p1}{', a1' if k else ''}{tail}"
+    call0 = p0 + (", cols, dM, dC, pM, pC, a0" if k else "")
+    call1 = p1 + (", cols, dM, dC, pM, pC, a1" if k else "")
+    return f'''"""Substitution kernels: half-bandwidth {kd}, lower level {lo}, product rows {k}
+(generated: ocl_sim.solve.kernel_source)."""
+import numba
+
+KD = {kd}
+
+
+@numba.njit(boundscheck=False, nogil=True, cache=True)
+def forward(Rlo, Rhi, seg, invd, y{extra}):
+    for t in range(seg.shape[0]):
+        a0, b0, level, off = seg[t, 0], seg[t, 1], seg[t, 2], seg[t, 3]
+        if level == 0:
+{_sweep_forward(lo, "Rlo", k)}        else:
+{_sweep_forward(kd, "Rhi", k)}
+
+@numba.njit(boundscheck=False, nogil=True, cache=True)
+def backward(Clo, Chi, seg, invd, y):
+    for t in range(seg.shape[0] - 1, -1, -1):
+        a0, b0, level, off = seg[t, 0], seg[t, 1], seg[t, 2], seg[t, 3]
+        if level == 0:
+{_sweep_backward(lo, "Clo")}        else:
+{_sweep_backward(kd, "Chi")}
+
+@numba.njit(boundscheck=False, nogil=True, cache=True)
+def one({part}{extra}):
+    forward(Rlo, Rhi, fseg, invd, y{extra})
+    backward(Clo, Chi, bseg, invd, y[KD:])
+
+
+@numba.njit(parallel=True, nogil=True, cache=True)
+def two({two_args}):
+    for t in numba.prange(2):
+        if t == 0:
+            one({call0})
+        else:
+            one({call1})
+'''
