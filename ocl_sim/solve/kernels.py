@@ -171,10 +171,11 @@ def lower_level(cb: FloatArray) -> int:
     segment :data:`MIN_SEGMENT_ROWS` rows (``kd`` itself where no narrower one pays). Only the
     time depends on it: every level gives the same numbers."""
     kd, m = cb.shape[0] - 1, cb.shape[1]
-    R = np.zeros((m, kd))
-    for k in range(kd):
-        R[k + 1 :, k] = cb[k + 1, : m - k - 1]
-    width = _band_width(R)
+    if kd <= LATENCY_WIDTH:  # every row costs the same: one level
+        return kd
+    width = np.zeros(m, dtype=np.intp)  # the band of row i: the farthest d with L[i, i − d] ≠ 0
+    for d in range(1, kd + 1):
+        width[np.flatnonzero(cb[d, : m - d] != 0.0) + d] = d
     best, best_cost = kd, None
     for lo in range(kd, 0, -1):  # the widest first: a tie keeps one level
         narrow = _narrow(width, lo, kd)
@@ -192,9 +193,12 @@ def _narrow(width: NDArray[np.intp], lo: int, kd: int) -> NDArray[np.bool_]:
     narrow = width <= lo if lo < kd else np.zeros(width.size, dtype=bool)
     edges = np.flatnonzero(np.diff(narrow.astype(np.int8))) + 1
     starts, ends = np.r_[0, edges], np.r_[edges, width.size]
-    for a, b in zip(starts.tolist(), ends.tolist(), strict=True):
-        if narrow[a] and b - a < MIN_SEGMENT_ROWS:
-            narrow[a:b] = False
+    short = narrow[starts] & (ends - starts < MIN_SEGMENT_ROWS)
+    if short.any():
+        mark = np.zeros(width.size + 1, dtype=np.int64)
+        mark[starts[short]] += 1
+        mark[ends[short]] -= 1
+        narrow &= np.cumsum(mark[:-1]) == 0
     return narrow
 
 
@@ -360,23 +364,42 @@ class RowProduct:
     MAX_ENTRIES = 24
 
     def __init__(self, indptr, indices, data, n: int) -> None:
-        rows = np.repeat(np.arange(n), np.diff(indptr))
-        col = np.asarray(indices, dtype=np.int64)
-        in_m = col < n
-        col_line = np.where(in_m, col, col - n)
-        key = np.unique(rows * (n + 1) + col_line)  # the union, sorted by row and column
-        u_row, u_col = key // (n + 1), key % (n + 1)
-        count = np.bincount(u_row, minlength=n)
-        self.k = int(count.max(initial=1))
+        count = np.diff(indptr)
+        rows = np.repeat(np.arange(n, dtype=np.int32), count)
+        in_m = indices < n
         self.n = n
-        pos = np.arange(key.size) - np.repeat(np.cumsum(count) - count, count)
-        self.cols = np.repeat(np.arange(n, dtype=np.uint32)[None, :], self.k, axis=0)
-        self.cols[pos, u_row] = u_col
-        self.dM = np.zeros((self.k, n))
-        self.dC = np.zeros((self.k, n))
-        at = np.searchsorted(key, rows * (n + 1) + col_line)
-        self.dM[pos[at[in_m]], rows[in_m]] = data[in_m]
-        self.dC[pos[at[~in_m]], rows[~in_m]] = data[~in_m]
+        m_rows, m_cols, c_cols = rows[in_m], indices[in_m], indices[~in_m] - n
+        count_m = np.bincount(m_rows, minlength=n)
+        if np.array_equal(2 * count_m, count) and np.array_equal(m_cols, c_cols):
+            # M and C of the same pattern (the solver's lines): row after row, M's entries and
+            # then C's on the same columns
+            self._fill(count_m, m_rows, m_cols, data[in_m], data[~in_m])
+            return
+        col_line = np.where(in_m, indices, indices - n).astype(np.int64)
+        key = np.unique(rows * np.int64(n + 1) + col_line)  # the union, by row and column
+        u_row, u_col = key // (n + 1), key % (n + 1)
+        at = np.searchsorted(key, rows * np.int64(n + 1) + col_line)
+        dM, dC = np.zeros(key.size), np.zeros(key.size)
+        dM[at[in_m]] = data[in_m]
+        dC[at[~in_m]] = data[~in_m]
+        self._fill(np.bincount(u_row, minlength=n), u_row, u_col, dM, dC)
+
+    def _fill(self, count, rows, cols, dM, dC) -> None:
+        """The ``(k, n)`` arrays from the union's entries, sorted by row and column."""
+        n = self.n
+        self.k = int(count.max(initial=1))
+        flat = np.arange(rows.size) - np.repeat(np.cumsum(count) - count, count)
+        flat *= n
+        flat += rows  # position (place in the row, row) in the (k, n) arrays
+        cols_flat = np.tile(np.arange(n, dtype=np.uint32), self.k)
+        cols_flat[flat] = cols
+        self.cols = cols_flat.reshape(self.k, n)
+        self.dM = np.zeros(self.k * n)
+        self.dM[flat] = dM
+        self.dM = self.dM.reshape(self.k, n)
+        self.dC = np.zeros(self.k * n)
+        self.dC[flat] = dC
+        self.dC = self.dC.reshape(self.k, n)
 
     @property
     def usable(self) -> bool:
