@@ -25,6 +25,7 @@ from scipy.linalg import lapack
 from scipy.linalg.blas import daxpy
 
 from ocl_sim.solve import kernels
+from ocl_sim.solve.compiled_blas import add_columns
 
 __all__ = ["BandedCholesky", "ColumnCache", "ColumnCacheFullError", "WINDOW_TOLERANCE"]
 
@@ -220,8 +221,13 @@ class ColumnCache:
         return np.where(inside, vals, 0.0)
 
     def add_to(self, u: NDArray[np.float64], slots, coef) -> None:
-        """``u += Σ coef_i · column(slots_i)`` in place (``u`` contiguous)."""
+        """``u += Σ coef_i · column(slots_i)`` in place (``u`` contiguous): by the compiled loop
+        of :mod:`ocl_sim.solve.compiled_blas` where the kernels are on (the same ``daxpy``
+        calls, so the same numbers), else from Python."""
         store, lo, hi = self.store, self.lo, self.hi
+        if kernels.available():
+            add_columns(u, store, lo, hi, np.asarray(slots, dtype=np.intp), np.asarray(coef))
+            return
         for s, c in zip(slots.tolist(), coef.tolist(), strict=True):
             if c != 0.0:
                 a, z = lo[s], hi[s]

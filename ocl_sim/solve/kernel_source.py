@@ -13,7 +13,7 @@ Row ``i`` of ``L y = b`` is ``y_i = (b_i − Σ_{k ≥ 2} L_{i,i−k} y_{i−k} 
 with the reciprocal of the diagonal kept and the newest unknown's term added last (the chain of
 dependent operations from row to row is one multiply-add and one multiply), and row ``r`` of
 ``Lᵀ x = y`` the same with the column of ``L`` below ``r``. With a product, each row's ``b_i`` is
-``Σ_j M_ij pM_j + Σ_j C_ij pC_j`` over the row of :class:`~ocl_sim.solve.kernels.RowProduct`,
+``Σ_j M_ij pM_j + Σ_j C_ij pC_j`` over the row of :class:`~ocl_sim.solve.kernel_layout.RowProduct`,
 in scipy's CSR order of ``[M C]`` (the same sum to the bit).
 """
 

@@ -55,8 +55,21 @@ from numpy.typing import NDArray
 from scipy.linalg import lapack
 
 from ocl_sim.solve import kernel_source
+from ocl_sim.solve.kernel_layout import (
+    MIN_SEGMENT_ROWS,
+    Part,
+    RowProduct,
+    lower_level,
+)
 
-__all__ = ["CompiledSubstitution", "RowProduct", "available", "threads"]
+__all__ = [
+    "MIN_SEGMENT_ROWS",
+    "CompiledSubstitution",
+    "RowProduct",
+    "available",
+    "lower_level",
+    "threads",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -123,105 +136,6 @@ def _module(name: str, src: str) -> ModuleType:
         return mod
 
 
-class _Part:
-    """One independent substitution: the factor of a diagonal block in the kernels' layout.
-
-    The rows are cut into segments (:mod:`ocl_sim.solve.kernel_source`): runs of at least
-    :data:`MIN_SEGMENT_ROWS` rows whose band in the factor is at most ``lo`` wide (level 0),
-    the others at ``kd`` (level 1); separately for the forward sweep (the row's band) and the
-    backward one (the column's). Each level's coefficients are stored row after row:
-    ``Rlo/Rhi[q, k] = L[i, i − 1 − k]``, ``Clo/Chi[q, k] = L[r + 1 + k, r]``.
-    """
-
-    def __init__(self, cb: FloatArray, kd: int, lo: int) -> None:
-        if cb.shape[0] < kd + 1:  # a block of smaller half-bandwidth: pad with zeros
-            cb = np.vstack([cb, np.zeros((kd + 1 - cb.shape[0], cb.shape[1]))])
-        m = cb.shape[1]
-        self.invd = 1.0 / cb[0]
-        R = np.zeros((m, kd))  # R[i, k] = L[i, i − 1 − k]
-        for k in range(kd):
-            R[k + 1 :, k] = cb[k + 1, : m - k - 1]
-        C = np.ascontiguousarray(cb[1:].T)  # C[r, k] = L[r + 1 + k, r]
-        self.Rlo, self.Rhi, self.fseg = _levels(R, lo)
-        self.Clo, self.Chi, self.bseg = _levels(C, lo)
-        self.y = np.zeros(m + 2 * kd)  # kd zeros before and after the unknowns
-
-    @property
-    def args(self) -> tuple:
-        return self.Rlo, self.Rhi, self.fseg, self.Clo, self.Chi, self.bseg, self.invd, self.y
-
-
-#: Shortest run of narrow rows substituted by the narrow kernel (a switch costs a few rows).
-MIN_SEGMENT_ROWS = 16
-#: Width below which a row costs no less (the kernels wait on the chain from row to row: rows of
-#: 4 to 9 terms took 191–221 µs per 18 000, of 17 terms 423 µs, docs/benchmarks.md).
-LATENCY_WIDTH = 8
-
-
-def _band_width(T: FloatArray) -> NDArray[np.intp]:
-    """Terms of each row of ``T`` up to its last nonzero (``T[q, k]``, ``k`` the distance)."""
-    nz = T != 0.0
-    last = T.shape[1] - np.argmax(nz[:, ::-1], axis=1)
-    return np.where(nz.any(axis=1), last, 0)
-
-
-def lower_level(cb: FloatArray) -> int:
-    """The narrower kernel's width for a factor (``cb`` in band storage): the ``lo`` whose
-    segments (:func:`_levels`) cost least, a row counting ``max(width, LATENCY_WIDTH)`` and a
-    segment :data:`MIN_SEGMENT_ROWS` rows (``kd`` itself where no narrower one pays). Only the
-    time depends on it: every level gives the same numbers."""
-    kd, m = cb.shape[0] - 1, cb.shape[1]
-    if kd <= LATENCY_WIDTH:  # every row costs the same: one level
-        return kd
-    width = np.zeros(m, dtype=np.intp)  # the band of row i: the farthest d with L[i, i − d] ≠ 0
-    for d in range(1, kd + 1):
-        width[np.flatnonzero(cb[d, : m - d] != 0.0) + d] = d
-    best, best_cost = kd, None
-    for lo in range(kd, 0, -1):  # the widest first: a tie keeps one level
-        narrow = _narrow(width, lo, kd)
-        segments = 1 + int(np.count_nonzero(np.diff(narrow.astype(np.int8))))
-        rows = np.where(narrow, max(lo, LATENCY_WIDTH), max(kd, LATENCY_WIDTH)).sum()
-        cost = int(rows) + MIN_SEGMENT_ROWS * segments
-        if best_cost is None or cost < best_cost:
-            best, best_cost = lo, cost
-    return best
-
-
-def _narrow(width: NDArray[np.intp], lo: int, kd: int) -> NDArray[np.bool_]:
-    """Rows run by the narrow kernel: runs of at least :data:`MIN_SEGMENT_ROWS` rows of at
-    most ``lo`` terms."""
-    narrow = width <= lo if lo < kd else np.zeros(width.size, dtype=bool)
-    edges = np.flatnonzero(np.diff(narrow.astype(np.int8))) + 1
-    starts, ends = np.r_[0, edges], np.r_[edges, width.size]
-    short = narrow[starts] & (ends - starts < MIN_SEGMENT_ROWS)
-    if short.any():
-        mark = np.zeros(width.size + 1, dtype=np.int64)
-        mark[starts[short]] += 1
-        mark[ends[short]] -= 1
-        narrow &= np.cumsum(mark[:-1]) == 0
-    return narrow
-
-
-def _levels(T: FloatArray, lo: int):
-    """``T``'s rows cut into segments of the narrow (level 0) and the full width (level 1):
-    the narrow level's and the full level's coefficients and the table ``[start, end, level,
-    offset]`` of the segments."""
-    m, kd = T.shape
-    narrow = _narrow(_band_width(T), lo, kd)
-    edges = np.flatnonzero(np.diff(narrow.astype(np.int8))) + 1
-    starts, ends = np.r_[0, edges], np.r_[edges, m]
-    level = np.where(narrow[starts], 0, 1)
-    offset = np.zeros(starts.size, dtype=np.int64)
-    for lv in (0, 1):
-        sel = level == lv
-        sizes = (ends - starts)[sel]
-        offset[sel] = np.cumsum(sizes) - sizes
-    seg = np.stack([starts, ends, level, offset], axis=1).astype(np.int64)
-    Tlo = np.ascontiguousarray(T[narrow, :lo]) if lo < kd else np.zeros((0, lo))
-    Thi = np.ascontiguousarray(T[~narrow])
-    return Tlo, Thi, seg
-
-
 class CompiledSubstitution:
     """``x = A⁻¹ b`` for a banded SPD ``A`` by the compiled kernels, on one or two threads.
 
@@ -243,8 +157,8 @@ class CompiledSubstitution:
         self.lo = lower_level(factor)
         self.kernels = _kernels(kd, self.lo)
         self._factor = factor
-        self._whole: _Part | None = None
-        self.parts: tuple[_Part, _Part] | None = None
+        self._whole: Part | None = None
+        self.parts: tuple[Part, Part] | None = None
         self.half = n // 2
         self.margin = split_margin
         self.threads = threads()
@@ -255,18 +169,18 @@ class CompiledSubstitution:
                 cb, info = lapack.dpbtrf(np.asfortranarray(ab[:, a:b]), lower=1)
                 if info != 0:
                     break
-                blocks.append(_Part(cb, kd, self.lo))
+                blocks.append(Part(cb, kd, self.lo))
             if len(blocks) == 2:
                 self.parts = (blocks[0], blocks[1])
                 if not self._split_agrees(factor):
                     self.parts = None
 
     @property
-    def whole(self) -> _Part:
+    def whole(self) -> Part:
         """The whole factor in the kernels' layout (built on first use: not needed where the
         substitution is split)."""
         if self._whole is None:
-            self._whole = _Part(self._factor, self.kd, self.lo)
+            self._whole = Part(self._factor, self.kd, self.lo)
         return self._whole
 
     @property
@@ -341,67 +255,3 @@ class CompiledSubstitution:
         out[:h] = p0.y[kd : kd + h]
         out[h:] = p1.y[kd + m : kd + m + n - h]
         return out
-
-
-class RowProduct:
-    """``M p_M + C p_C`` row by row, for :meth:`CompiledSubstitution.solve_product`.
-
-    Each row keeps the columns where ``M`` or ``C`` has an entry (ascending, padded with the
-    row's own index and zero coefficients to the longest row's ``k``) and the coefficients of
-    both on them, stored ``(k, n)``. A row's sum runs over ``M``'s terms and then ``C``'s in
-    ascending column, as scipy's CSR product of ``[M C]`` does; the terms of the union that one
-    matrix lacks add an exact zero.
-
-    Parameters
-    ----------
-    indptr, indices, data
-        ``S = [M C]`` in CSR with sorted indices, shape ``(n, 2 n)``.
-    n
-        Rows (and columns of each block).
-    """
-
-    #: Longest row for which kernels are generated (the solver's lines have 5 or 6).
-    MAX_ENTRIES = 24
-
-    def __init__(self, indptr, indices, data, n: int) -> None:
-        count = np.diff(indptr)
-        rows = np.repeat(np.arange(n, dtype=np.int32), count)
-        in_m = indices < n
-        self.n = n
-        m_rows, m_cols, c_cols = rows[in_m], indices[in_m], indices[~in_m] - n
-        count_m = np.bincount(m_rows, minlength=n)
-        if np.array_equal(2 * count_m, count) and np.array_equal(m_cols, c_cols):
-            # M and C of the same pattern (the solver's lines): row after row, M's entries and
-            # then C's on the same columns
-            self._fill(count_m, m_rows, m_cols, data[in_m], data[~in_m])
-            return
-        col_line = np.where(in_m, indices, indices - n).astype(np.int64)
-        key = np.unique(rows * np.int64(n + 1) + col_line)  # the union, by row and column
-        u_row, u_col = key // (n + 1), key % (n + 1)
-        at = np.searchsorted(key, rows * np.int64(n + 1) + col_line)
-        dM, dC = np.zeros(key.size), np.zeros(key.size)
-        dM[at[in_m]] = data[in_m]
-        dC[at[~in_m]] = data[~in_m]
-        self._fill(np.bincount(u_row, minlength=n), u_row, u_col, dM, dC)
-
-    def _fill(self, count, rows, cols, dM, dC) -> None:
-        """The ``(k, n)`` arrays from the union's entries, sorted by row and column."""
-        n = self.n
-        self.k = int(count.max(initial=1))
-        flat = np.arange(rows.size) - np.repeat(np.cumsum(count) - count, count)
-        flat *= n
-        flat += rows  # position (place in the row, row) in the (k, n) arrays
-        cols_flat = np.tile(np.arange(n, dtype=np.uint32), self.k)
-        cols_flat[flat] = cols
-        self.cols = cols_flat.reshape(self.k, n)
-        self.dM = np.zeros(self.k * n)
-        self.dM[flat] = dM
-        self.dM = self.dM.reshape(self.k, n)
-        self.dC = np.zeros(self.k * n)
-        self.dC[flat] = dC
-        self.dC = self.dC.reshape(self.k, n)
-
-    @property
-    def usable(self) -> bool:
-        """Whether kernels are generated for rows this long."""
-        return self.k <= self.MAX_ENTRIES

@@ -54,3 +54,29 @@ def test_more_columns_in_one_step_than_slots_is_an_error(matrix):
     cache = ColumnCache(BandedCholesky(matrix), capacity=2)
     with pytest.raises(ColumnCacheFullError):
         cache.slots(np.array([1, 2, 3]))
+
+
+def test_the_compiled_sum_of_columns_is_the_python_loop_to_the_bit(monkeypatch):
+    # columns of many lengths (BLAS may fuse multiply and add or not, by the length), a zero
+    # coefficient (skipped) and a repeated slot: both paths call the same daxpy in order
+    rng = np.random.default_rng(3)
+    n = 3000
+    diag = 4.0 + rng.random(n)
+    cache = ColumnCache(BandedCholesky(sp.csr_matrix(sp.diags(diag))), capacity=40)
+    cache.store = rng.standard_normal((40, 700))
+    cache.lo = rng.integers(0, n - 700, 40)
+    cache.hi = cache.lo + rng.integers(1, 700, 40)
+    slots = np.r_[rng.integers(0, 40, 30), 7, 7]
+    coef = rng.standard_normal(slots.size)
+    coef[3] = 0.0
+    u0 = rng.standard_normal(n)
+    compiled = u0.copy()
+    cache.add_to(compiled, slots, coef)
+    monkeypatch.setenv("OCL_SIM_COMPILED", "0")
+    plain = u0.copy()
+    cache.add_to(plain, slots, coef)
+    expected = u0.copy()
+    for s, c in zip(slots, coef, strict=True):
+        expected[cache.lo[s] : cache.hi[s]] += c * cache.store[s, : cache.hi[s] - cache.lo[s]]
+    np.testing.assert_allclose(plain, expected, rtol=0, atol=1e-13)
+    assert np.array_equal(compiled, plain)
