@@ -79,8 +79,8 @@ class BandedCholesky:
         """``A⁻¹ b`` overwriting a contiguous 1-D ``b`` (the time step's substitution).
 
         By the compiled kernels of :mod:`ocl_sim.solve.kernels` where they are available and
-        the matrix has at least :data:`~ocl_sim.solve.kernels.MIN_ROWS` rows (on two threads
-        where the columns of ``A⁻¹`` decay within a quarter of the rows), else LAPACK's
+        the matrix has at least :data:`~ocl_sim.solve.kernels.MIN_ROWS` rows and a band (on two
+        threads where the columns of ``A⁻¹`` decay within a quarter of the rows), else LAPACK's
         ``dpbtrs``; the two agree to round-off.
         """
         compiled = self.compiled()
@@ -91,10 +91,10 @@ class BandedCholesky:
 
     def compiled(self) -> kernels.CompiledSubstitution | None:
         """The compiled substitution of this matrix (built on first use), or None where the
-        kernels are off or the matrix is small (:mod:`ocl_sim.solve.kernels`)."""
+        kernels are off, the matrix is small or diagonal (:mod:`ocl_sim.solve.kernels`)."""
         if not self._compiled_tried:
             self._compiled_tried = True
-            if self.n >= kernels.MIN_ROWS and kernels.available():
+            if self.n >= kernels.MIN_ROWS and self.kd >= 1 and kernels.available():
                 self._compiled = kernels.CompiledSubstitution(
                     self._band, self.factor, self.split_margin()
                 )

@@ -251,3 +251,13 @@ def test_rows_of_a_narrower_band_run_the_narrower_kernel_with_the_same_numbers(m
     pM, pC = np.random.default_rng(13).standard_normal((2, n))
     ref = one_level.solve_inplace(S @ np.concatenate([pM, pC]))
     assert np.array_equal(segmented.solve_product(product, pM, pC, np.empty(n)), ref)
+
+
+def test_a_diagonal_matrix_is_left_to_lapack():
+    # no band: the kernels (unrolled for at least one off-diagonal term) are not for it
+    d = np.linspace(1.0, 2.0, 3 * kernels.MIN_ROWS)
+    f = BandedCholesky(sp.diags(d).tocsr())
+    b = np.random.default_rng(14).standard_normal(d.size)
+    x = f.solve_inplace(b.copy())
+    assert f.kd == 0 and f.compiled() is None
+    np.testing.assert_allclose(x, b / d, rtol=1e-15)
