@@ -106,7 +106,9 @@ def _cache_dir() -> Path:
 def _kernels(kd: int, lo: int, k: int = 0) -> ModuleType:
     """The compiled kernels for half-bandwidth ``kd``, lower level ``lo`` and product rows of
     ``k`` entries (0: none; :mod:`ocl_sim.solve.kernel_source`), generated and memoised."""
-    return _module(f"_ocl_sim_band_kd{kd}_lo{lo}_k{k}", kernel_source.source(kd, lo, k))
+    name = f"_ocl_sim_band_kd{kd}_lo{lo}_k{k}"
+    mod = _modules.get(name)  # the step asks every time: no source generated for a hit
+    return mod if mod is not None else _module(name, kernel_source.source(kd, lo, k))
 
 
 def _module(name: str, src: str) -> ModuleType:
