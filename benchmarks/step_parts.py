@@ -56,9 +56,10 @@ STEP = [
     (stepper, "_pantograph_rhs", "pantographs' right-hand side"),
     (stepper, "_newmark_update", "Newmark update"),
     (active_set.ActiveSet, "solve", "small system (contacts, slack droppers)"),
-    (active_set.ActiveSet, "_structure", "  its structure (columns of A^-1)"),
-    (banded.ColumnCache, "add_to", "  its sums of columns"),
-    (banded.BandedCholesky, "column", "  columns computed"),
+    (active_set.ActiveSet, "_solve_compiled", "  compiled (the dynamic steps)"),
+    (active_set.ActiveSet, "_structure", "  Python: its structure (columns of A^-1)"),
+    (banded.ColumnCache, "add_to", "  Python: its sums of columns"),
+    (banded.BandedCholesky, "column", "  columns computed from Python"),
     (recording.Recorder, "record", "record"),
 ]
 #: The same for a window's move.

@@ -16,12 +16,35 @@ from numpy.typing import NDArray
 from scipy.linalg.lapack import dgesv
 
 from ocl_sim.errors import SolverError
-from ocl_sim.solve.banded import ColumnCache
+from ocl_sim.solve import kernels
+from ocl_sim.solve.banded import WINDOW_TOLERANCE, ColumnCache, ColumnCacheFullError
+from ocl_sim.solve.compiled_active_set import (
+    CACHE_FULL,
+    CONVERGED,
+    NEED_COLUMNS,
+    SINGULAR,
+    solve_dynamic,
+)
 
 __all__ = ["MAX_ACTIVE_SET_ITERATIONS", "ActiveSet"]
 
 #: Active-set iterations allowed per step before giving up.
 MAX_ACTIVE_SET_ITERATIONS = 60
+
+_SINGULAR = (
+    "singular contact/dropper system in a time step; check the contact "
+    "stiffness (solver.contact_stiffness_N_m) and the dropper stiffnesses"
+)
+_NOT_CONVERGED = (
+    "the contact / slack-dropper active set did not converge within a time step; "
+    "reduce solver.time_step_s"
+)
+
+
+def _use_compiled() -> bool:
+    """Whether the dynamic steps take :func:`~ocl_sim.solve.compiled_active_set.solve_dynamic`
+    (with the other compiled kernels, :func:`ocl_sim.solve.kernels.available`)."""
+    return kernels.available()
 
 
 class ActiveSet:
@@ -114,6 +137,10 @@ class ActiveSet:
             displacement from the predictor (dynamic) or head height offsets (static), and the
             line force ``Σ coef·e_dofs`` of the nonlinear terms.
         """
+        if head_compliance is not None and _use_compiled():
+            return self._solve_compiled(
+                u_lin, valid, dofs, shape, offset, pair_pant, active, slack, head_compliance
+            )
         kc, w, ground = self.kc, self.w, self.ground
         n_q = valid.size
         if self._pairs[0] is not pair_pant:  # the same array every step of a run
@@ -169,10 +196,7 @@ class ActiveSet:
                         b = offset[qa]
                 _, _, sol, info = dgesv(S, b)
                 if info != 0:
-                    raise SolverError(
-                        "singular contact/dropper system in a time step; check the contact "
-                        "stiffness (solver.contact_stiffness_N_m) and the dropper stiffnesses"
-                    )
+                    raise SolverError(_SINGULAR)
                 F[qa] = sol[:m_c]
                 coef = P.T @ sol[:m]
                 coef_dofs = D
@@ -201,10 +225,44 @@ class ActiveSet:
                 # Cycling guard: change only the most violated item.
                 new_active, new_slack = self._one_change(active, slack, new_active, pen, T)
             active, slack = new_active, new_slack
-        raise SolverError(
-            "the contact / slack-dropper active set did not converge within a time step; "
-            "reduce solver.time_step_s"
-        )
+        raise SolverError(_NOT_CONVERGED)
+
+    def _solve_compiled(self, u, valid, dofs, shape, offset, pair_pant, active, slack, Hc):
+        """The dynamic step's set by :func:`~ocl_sim.solve.compiled_active_set.solve_dynamic`
+        (the same results as the Python iteration to round-off), the cache filled between its
+        calls where a trial set needs new columns."""
+        if self._pairs[0] is not pair_pant:
+            self._pairs = (pair_pant, int(pair_pant.max(initial=-1)) + 1)
+        n_p = self._pairs[1]
+        cache = self.cache
+        n_q, n_d = valid.size, self.R.size
+        act = active & valid
+        slk = np.zeros(n_d, dtype=np.bool_)
+        slk[slack] = True
+        u0 = u[dofs]
+        F, dz = np.zeros(n_q), np.zeros(n_p)
+        cap = dofs.size + 2 * n_d
+        out_dofs, out_coef = np.zeros(cap, dtype=np.intp), np.zeros(cap)
+        done = 0
+        while True:
+            status, it, n_out = solve_dynamic(
+                u, u0, valid, dofs, shape, offset, pair_pant, n_p, act, slk, Hc,
+                cache.factor.factor, cache.half_width, WINDOW_TOLERANCE, cache.store, cache.lo,
+                cache.hi, cache.owner, cache.used, cache.slot_of, cache.free, cache.counts,
+                cache.clock, self.ground, self.up, self.low, self.R, self.kt, self.rho,
+                self.can_slack, self.kc, self.w, MAX_ACTIVE_SET_ITERATIONS, done, F, dz,
+                out_dofs, out_coef,
+            )  # fmt: skip
+            done += it
+            self.iterations += it
+            if status == CONVERGED:
+                coef_dofs = out_dofs[:n_out].copy()
+                return u, F, act, np.flatnonzero(slk), dz, coef_dofs, out_coef[:n_out].copy()
+            if status == CACHE_FULL:
+                raise ColumnCacheFullError()
+            if status != NEED_COLUMNS:
+                raise SolverError(_SINGULAR if status == SINGULAR else _NOT_CONVERGED)
+            cache.slots(out_dofs[:n_out])  # the trial set's columns, computed where missing
 
     def _rows(self, m: int) -> NDArray[np.intp]:
         r = self._row_cache.get(m)

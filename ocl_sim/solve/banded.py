@@ -26,6 +26,8 @@ from scipy.linalg.blas import daxpy
 
 from ocl_sim.solve import kernels
 from ocl_sim.solve.compiled_blas import add_columns
+from ocl_sim.solve.compiled_column import FULL, fill_slot
+from ocl_sim.solve.compiled_column import column as compiled_column
 
 __all__ = ["BandedCholesky", "ColumnCache", "ColumnCacheFullError", "WINDOW_TOLERANCE"]
 
@@ -35,6 +37,9 @@ WINDOW_TOLERANCE = 1e-17
 
 class ColumnCacheFullError(RuntimeError):
     """More columns are needed in one step than the column cache has slots."""
+
+    def __init__(self, message: str = "column cache too small for the columns of one time step"):
+        super().__init__(message)
 
 
 class BandedCholesky:
@@ -128,6 +133,8 @@ class BandedCholesky:
             ``WINDOW_TOLERANCE`` of the peak.
         """
         n, kd, L = self.n, self.kd, self.factor
+        if kernels.available():  # the same substitutions and window, compiled
+            return compiled_column(L, k, half_width, WINDOW_TOLERANCE)
         w = max(int(half_width), 2 * (kd + 1))
         while True:
             lo, hi = max(0, k - w), min(n, k + w)
@@ -181,10 +188,20 @@ class ColumnCache:
         self.owner = np.full(self.capacity, -1, dtype=np.intp)
         self.used = np.zeros(self.capacity, dtype=np.int64)
         self.slot_of = np.full(factor.n + 1, -1, dtype=np.intp)  # slot of each column, or −1
-        self.evictions = 0
         self.clock = 0
-        self.computed = 0
-        self._free = list(range(self.capacity - 1, -1, -1))
+        #: the stack of free slots ``free[:counts[0]]``; evictions; columns computed
+        self.free = np.arange(self.capacity - 1, -1, -1, dtype=np.intp)
+        self.counts = np.array([self.capacity, 0, 0], dtype=np.int64)
+
+    @property
+    def evictions(self) -> int:
+        """Columns dropped for others so far (a slot's owner changed)."""
+        return int(self.counts[1])
+
+    @property
+    def computed(self) -> int:
+        """Columns computed so far."""
+        return int(self.counts[2])
 
     def tick(self) -> None:
         """Advance the LRU clock (once per time step): columns used now are kept longest."""
@@ -197,7 +214,7 @@ class ColumnCache:
         if not missing.any():
             self.used[out] = self.clock
             return out
-        if len(self._free) < int(missing.sum()):  # evictions: in order, as each is needed
+        if self.counts[0] < int(missing.sum()):  # evictions: in order, as each is needed
             slot_of, used, clock = self.slot_of, self.used, self.clock
             for i, d in enumerate(dofs.tolist()):
                 s = int(slot_of[d])
@@ -234,16 +251,26 @@ class ColumnCache:
                 daxpy(store[s, : z - a], u[a:z], a=c)
 
     def _fill(self, d: int) -> int:
-        if self._free:
-            s = self._free.pop()
+        if kernels.available():
+            s = fill_slot(
+                self.factor.factor, self.half_width, WINDOW_TOLERANCE, self.store, self.lo,
+                self.hi, self.owner, self.used, self.slot_of, self.free, self.counts,
+                self.clock, d,
+            )  # fmt: skip
+            if s >= 0:
+                return int(s)
+            if s == FULL:
+                raise ColumnCacheFullError()
+        counts = self.counts
+        if counts[0] > 0:
+            counts[0] -= 1
+            s = int(self.free[counts[0]])
         else:
             s = int(np.argmin(self.used))
             if self.used[s] == self.clock:
-                raise ColumnCacheFullError(
-                    "column cache too small for the columns of one time step"
-                )
+                raise ColumnCacheFullError()
             self.slot_of[self.owner[s]] = -1
-            self.evictions += 1
+            counts[1] += 1
         lo, hi, x = self.factor.column(d, self.half_width)
         if hi - lo > self.width:
             # A wide column: re-allocate the store to the full width (static matrices).
@@ -254,5 +281,5 @@ class ColumnCache:
         self.store[s, : hi - lo] = x
         self.lo[s], self.hi[s], self.owner[s] = lo, hi, d
         self.slot_of[d] = s
-        self.computed += 1
+        counts[2] += 1
         return s

@@ -20,6 +20,8 @@ from numpy.typing import NDArray
 from ocl_sim.errors import SolverError
 from ocl_sim.model.model import Model
 from ocl_sim.results.timeseries import TimeSeries
+from ocl_sim.solve import kernels
+from ocl_sim.solve.compiled_step import envelope
 from ocl_sim.solve.contact import ContactTrack, contact_wires
 from ocl_sim.solve.history import WindowedRows, history_windows
 from ocl_sim.solve.line_system import LineSystem, PantographStack
@@ -115,6 +117,7 @@ class SectionRecord:
         self.step_min = np.zeros(self.node_idx.size, dtype=np.intp)
         self._live: NDArray[np.intp] | None = None  # None: every node each step
         self._whole_next = True
+        self._compiled = kernels.available()
 
     def moving_part(self, lo: int, hi: int) -> None:
         """From the next step on, only the solver indices ``[lo, hi)`` move (a window,
@@ -133,6 +136,9 @@ class SectionRecord:
             self.w_min[lower] = w[lower]
             self.step_min[lower] = i
             np.maximum(self.w_max, w, out=self.w_max)
+            return
+        if self._compiled:
+            envelope(ue, self.node_idx, live, self.w_min, self.w_max, self.step_min, i)
             return
         w = ue[self.node_idx[live]]
         lower = w < self.w_min[live]

@@ -27,6 +27,7 @@ except ImportError:  # pragma: no cover - a scipy that renamed its private kerne
 
 
 from ocl_sim.errors import SolverError
+from ocl_sim.solve.compiled_step import newmark_recurrence
 from ocl_sim.solve.step_state import StepConstants, StepState
 
 __all__ = ["MAX_CHAIN_ITERATIONS", "advance"]
@@ -135,7 +136,9 @@ def _newmark_update(c: StepConstants, s: StepState, un: FloatArray, z_new: Float
     """``a₁ = c0 u₁ − pM`` and ``v₁ = d0 u₁ − (pC − α v₀)/w`` with the predictor's pM, pC."""
     c0, c1, c2, d0 = c.c0, c.c1, c.c2, c.d0
     pM, pC = s.pM, s.pC
-    if c.fast:
+    if c.fast and c.compiled is not None:
+        newmark_recurrence(un, pM, pC, s.v, c0, c1, d0, c.with_velocity)
+    elif c.fast:
         if c.with_velocity:
             np.multiply(un, d0, out=s.v)
             s.v -= pC

@@ -18,6 +18,14 @@ def matrix() -> sp.csr_matrix:
     return sp.csr_matrix(sp.diags([off, 2.0 + rng.random(n), off], [-1, 0, 1]))
 
 
+@pytest.fixture(params=["compiled", "python"], autouse=True)
+def path(request, monkeypatch) -> str:
+    """Every test on both paths: the compiled column and slot filling, and Python's."""
+    if request.param == "python":
+        monkeypatch.setenv("OCL_SIM_COMPILED", "0")
+    return request.param
+
+
 def _column(cache: ColumnCache, slot: int) -> np.ndarray:
     out = np.zeros(cache.factor.n)
     a, z = cache.lo[slot], cache.hi[slot]
@@ -80,3 +88,15 @@ def test_the_compiled_sum_of_columns_is_the_python_loop_to_the_bit(monkeypatch):
         expected[cache.lo[s] : cache.hi[s]] += c * cache.store[s, : cache.hi[s] - cache.lo[s]]
     np.testing.assert_allclose(plain, expected, rtol=0, atol=1e-13)
     assert np.array_equal(compiled, plain)
+
+
+@pytest.mark.parametrize("k", [0, 3, 150, 398, 399])
+def test_the_compiled_column_is_lapacks_on_the_same_window(matrix, k, monkeypatch):
+    # the same substitutions row by row and the same stopping rule: the same window, and the
+    # values to the round-off of a substitution of a few hundred rows
+    factor = BandedCholesky(matrix)
+    lo, hi, x = factor.column(k, 4)
+    monkeypatch.setenv("OCL_SIM_COMPILED", "0")
+    lo_ref, hi_ref, x_ref = factor.column(k, 4)
+    assert (lo, hi) == (lo_ref, hi_ref) and hi - lo < matrix.shape[0]
+    np.testing.assert_allclose(x, x_ref, rtol=0, atol=1e-14 * np.abs(x_ref).max())

@@ -1,0 +1,74 @@
+"""Passes over the line's vectors in a time step, one compiled loop each (numba).
+
+In the average-acceleration scheme (α = 0) the predictor vectors of the next step recur from
+this step's (:func:`ocl_sim.solve.stepper._newmark_update`): ``pM ← 4 c0 u − pM − c1 pC`` and
+``pC ← 2 d0 u − pC`` (and ``v = d0 u − pC`` where a monitor needs the velocity). As five BLAS
+calls that is five passes over the line's vectors; :func:`newmark_recurrence` makes one. The
+same operations in the same order per entry, without the fused multiply-add that OpenBLAS's
+``daxpy`` uses on some lengths: the two agree to round-off.
+
+The recorder's envelope of the section's contact-wire nodes
+(:class:`~ocl_sim.solve.recording.SectionRecord`) is four fancy-indexed numpy calls on the
+nodes that move; :func:`envelope` is one loop with the same comparisons (the same values: a
+minimum and a maximum do not round).
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["envelope", "newmark_recurrence"]
+
+
+@numba.njit(cache=True, nogil=True)
+def _recur(u, pM, pC, v, c1, c4, d0, d2, with_velocity):  # pragma: no cover - compiled
+    for i in range(u.size):
+        x = u[i]
+        pc = pC[i]
+        if with_velocity:
+            v[i] = x * d0 - pc
+        pM[i] = (-pM[i] - c1 * pc) + c4 * x
+        pC[i] = -pc + d2 * x
+
+
+def newmark_recurrence(
+    u: NDArray[np.float64],
+    pM: NDArray[np.float64],
+    pC: NDArray[np.float64],
+    v: NDArray[np.float64],
+    c0: float,
+    c1: float,
+    d0: float,
+    with_velocity: bool,
+) -> None:
+    """``v = d0 u − pC`` (if ``with_velocity``), ``pM ← 4 c0 u − pM − c1 pC``, ``pC ← 2 d0 u −
+    pC``, in place, in one pass (``c0 = 1/(β Δt²)``, ``c1 = 1/(β Δt)``, ``d0 = γ/(β Δt)``)."""
+    _recur(u, pM, pC, v, c1, 4.0 * c0, d0, 2.0 * d0, with_velocity)
+
+
+@numba.njit(cache=True, nogil=True)
+def _envelope(ue, node_idx, live, w_min, w_max, step_min, i):  # pragma: no cover - compiled
+    for t in range(live.size):
+        j = live[t]
+        w = ue[node_idx[j]]
+        if w < w_min[j]:
+            w_min[j] = w
+            step_min[j] = i
+        if w > w_max[j]:
+            w_max[j] = w
+
+
+def envelope(
+    ue: NDArray[np.float64],
+    node_idx: NDArray[np.intp],
+    live: NDArray[np.intp],
+    w_min: NDArray[np.float64],
+    w_max: NDArray[np.float64],
+    step_min: NDArray[np.intp],
+    i: int,
+) -> None:
+    """For the nodes ``live``: ``w = ue[node_idx]``; where ``w < w_min`` it becomes the minimum
+    and ``step_min`` the step ``i``; ``w_max = max(w_max, w)`` (in place)."""
+    _envelope(ue, node_idx, live, w_min, w_max, step_min, i)
