@@ -26,16 +26,21 @@ from ocl_sim.solve.compiled_active_set import (
     solve_dynamic,
 )
 
-__all__ = ["MAX_ACTIVE_SET_ITERATIONS", "ActiveSet"]
+__all__ = [
+    "MAX_ACTIVE_SET_ITERATIONS",
+    "NOT_CONVERGED_MESSAGE",
+    "SINGULAR_MESSAGE",
+    "ActiveSet",
+]
 
 #: Active-set iterations allowed per step before giving up.
 MAX_ACTIVE_SET_ITERATIONS = 60
 
-_SINGULAR = (
+SINGULAR_MESSAGE = (
     "singular contact/dropper system in a time step; check the contact "
     "stiffness (solver.contact_stiffness_N_m) and the dropper stiffnesses"
 )
-_NOT_CONVERGED = (
+NOT_CONVERGED_MESSAGE = (
     "the contact / slack-dropper active set did not converge within a time step; "
     "reduce solver.time_step_s"
 )
@@ -196,7 +201,7 @@ class ActiveSet:
                         b = offset[qa]
                 _, _, sol, info = dgesv(S, b)
                 if info != 0:
-                    raise SolverError(_SINGULAR)
+                    raise SolverError(SINGULAR_MESSAGE)
                 F[qa] = sol[:m_c]
                 coef = P.T @ sol[:m]
                 coef_dofs = D
@@ -225,7 +230,7 @@ class ActiveSet:
                 # Cycling guard: change only the most violated item.
                 new_active, new_slack = self._one_change(active, slack, new_active, pen, T)
             active, slack = new_active, new_slack
-        raise SolverError(_NOT_CONVERGED)
+        raise SolverError(NOT_CONVERGED_MESSAGE)
 
     def _solve_compiled(self, u, valid, dofs, shape, offset, pair_pant, active, slack, Hc):
         """The dynamic step's set by :func:`~ocl_sim.solve.compiled_active_set.solve_dynamic`
@@ -261,7 +266,7 @@ class ActiveSet:
             if status == CACHE_FULL:
                 raise ColumnCacheFullError()
             if status != NEED_COLUMNS:
-                raise SolverError(_SINGULAR if status == SINGULAR else _NOT_CONVERGED)
+                raise SolverError(SINGULAR_MESSAGE if status == SINGULAR else NOT_CONVERGED_MESSAGE)
             cache.slots(out_dofs[:n_out])  # the trial set's columns, computed where missing
 
     def _rows(self, m: int) -> NDArray[np.intp]:

@@ -10,7 +10,10 @@ same operations in the same order per entry, without the fused multiply-add that
 The recorder's envelope of the section's contact-wire nodes
 (:class:`~ocl_sim.solve.recording.SectionRecord`) is four fancy-indexed numpy calls on the
 nodes that move; :func:`envelope` is one loop with the same comparisons (the same values: a
-minimum and a maximum do not round).
+minimum and a maximum do not round). :func:`put_differences` writes the step's column of
+histories kept over windows (:class:`~ocl_sim.solve.history.WindowedRows`: the droppers'
+elongations) without the two binary searches and fancy indexing from Python (the same
+differences: the same values).
 """
 
 from __future__ import annotations
@@ -19,11 +22,13 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["envelope", "newmark_recurrence"]
+__all__ = ["envelope", "newmark_recurrence", "put_differences", "recur"]
 
 
 @numba.njit(cache=True, nogil=True)
-def _recur(u, pM, pC, v, c1, c4, d0, d2, with_velocity):  # pragma: no cover - compiled
+def recur(u, pM, pC, v, c1, c4, d0, d2, with_velocity):  # pragma: no cover - compiled
+    """The loop of :func:`newmark_recurrence` (``c4 = 4 c0``, ``d2 = 2 d0``), for compiled
+    callers."""
     for i in range(u.size):
         x = u[i]
         pc = pC[i]
@@ -45,7 +50,7 @@ def newmark_recurrence(
 ) -> None:
     """``v = d0 u − pC`` (if ``with_velocity``), ``pM ← 4 c0 u − pM − c1 pC``, ``pC ← 2 d0 u −
     pC``, in place, in one pass (``c0 = 1/(β Δt²)``, ``c1 = 1/(β Δt)``, ``d0 = γ/(β Δt)``)."""
-    _recur(u, pM, pC, v, c1, 4.0 * c0, d0, 2.0 * d0, with_velocity)
+    recur(u, pM, pC, v, c1, 4.0 * c0, d0, 2.0 * d0, with_velocity)
 
 
 @numba.njit(cache=True, nogil=True)
@@ -72,3 +77,24 @@ def envelope(
     """For the nodes ``live``: ``w = ue[node_idx]``; where ``w < w_min`` it becomes the minimum
     and ``step_min`` the step ``i``; ``w_max = max(w_max, w)`` (in place)."""
     _envelope(ue, node_idx, live, w_min, w_max, step_min, i)
+
+
+@numba.njit(cache=True, nogil=True)
+def _put_differences(  # pragma: no cover - compiled
+    data, first_step, order, first_sorted, end_sorted, i, ue, ia, ib
+):
+    a = np.searchsorted(end_sorted, i, side="right")
+    b = np.searchsorted(first_sorted, i, side="right")
+    for t in range(a, b):
+        r = order[t]
+        data[r, i - first_step[r]] = ue[ia[r]] - ue[ib[r]]
+
+
+def put_differences(rows, i: int, ue: NDArray[np.float64], ia, ib) -> None:
+    """Step ``i`` of the windowed histories ``rows`` (a
+    :class:`~ocl_sim.solve.history.WindowedRows` that does not keep the whole record): the row
+    ``r`` whose window holds the step gets ``ue[ia[r]] − ue[ib[r]]``."""
+    _put_differences(
+        rows.data, rows.first_step, rows.order, rows.first_sorted, rows.end_sorted, i, ue,
+        ia, ib,
+    )  # fmt: skip

@@ -72,6 +72,9 @@ class WindowedRows:
 
     Row ``j`` of :attr:`data` holds the steps ``first_step[j] … first_step[j] + n_cols − 1``
     (:func:`history_windows`); a whole-record window is the plain ``(n, n_steps + 1)`` array.
+    ``order`` lists the rows by first step, ``first_sorted`` and ``end_sorted`` their first and
+    end steps in that order (:meth:`rows_at`; read by the compiled recorder,
+    :func:`~ocl_sim.solve.compiled_step.put_differences`).
     """
 
     def __init__(self, first_step: NDArray[np.intp], n_cols: int, n_steps: int) -> None:
@@ -79,18 +82,18 @@ class WindowedRows:
         self.n_cols = int(n_cols)
         self.whole = self.n_cols == n_steps + 1
         self.data = np.zeros((self.first_step.size, self.n_cols))
-        self._order = np.argsort(self.first_step, kind="stable")
-        self._first_sorted = self.first_step[self._order]
-        self._end_sorted = self._first_sorted + self.n_cols
+        self.order = np.argsort(self.first_step, kind="stable")
+        self.first_sorted = self.first_step[self.order]
+        self.end_sorted = self.first_sorted + self.n_cols
         self._all = np.arange(self.first_step.size)
 
     def rows_at(self, i: int) -> NDArray[np.intp]:
         """The rows whose window holds step ``i``."""
         if self.whole:
             return self._all
-        a = int(np.searchsorted(self._end_sorted, i, side="right"))
-        b = int(np.searchsorted(self._first_sorted, i, side="right"))
-        return self._order[a:b]
+        a = int(np.searchsorted(self.end_sorted, i, side="right"))
+        b = int(np.searchsorted(self.first_sorted, i, side="right"))
+        return self.order[a:b]
 
     def put(self, i: int, rows: NDArray[np.intp], values: NDArray[np.float64]) -> None:
         """Step ``i`` of the given rows (``rows_at(i)``)."""

@@ -21,7 +21,7 @@ from ocl_sim.errors import SolverError
 from ocl_sim.model.model import Model
 from ocl_sim.results.timeseries import TimeSeries
 from ocl_sim.solve import kernels
-from ocl_sim.solve.compiled_step import envelope
+from ocl_sim.solve.compiled_step import envelope, put_differences
 from ocl_sim.solve.contact import ContactTrack, contact_wires
 from ocl_sim.solve.history import WindowedRows, history_windows
 from ocl_sim.solve.line_system import LineSystem, PantographStack
@@ -152,6 +152,8 @@ class SectionRecord:
         el = self.elongation
         if self.droppers.size and el.whole:
             np.subtract(ue[self.d_up], ue[self.d_low], out=el.data[:, i])
+        elif self.droppers.size and self._compiled:
+            put_differences(el, i, ue, self.d_up, self.d_low)
         elif self.droppers.size:
             rows = el.rows_at(i)
             el.put(i, rows, ue[self.d_up[rows]] - ue[self.d_low[rows]])
@@ -204,6 +206,7 @@ class Recorder:
         self.sup = WindowedRows(*windows(x_s), n_steps)
         self.prb = np.zeros((n_steps + 1, self.prb_dofs.shape[0]))
         self.n_slack = np.zeros(n_steps + 1, dtype=np.intp)
+        self._ground_idx = np.full(self.sup_idx.size, line.ground, dtype=np.intp)  # ue = 0 there
 
     def record(self, i: int, ue: NDArray, F_pairs: NDArray, z_now: NDArray, n_slack: int) -> None:
         """Step ``i``: line displacement ``ue`` (solver numbering, with the ground entry)."""
@@ -218,6 +221,8 @@ class Recorder:
             sup.data[:, i] = ue[self.sup_idx]
         elif sup.whole and self.sup_dofs.size:
             sup.data[:, i] = np.einsum("sk,sk->s", self.sup_N, ue[self.sup_dofs])
+        elif self.sup_dofs.size and self.sup_nodal and self.section._compiled:
+            put_differences(sup, i, ue, self.sup_idx, self._ground_idx)
         elif self.sup_dofs.size:
             rows = sup.rows_at(i)
             if self.sup_nodal:

@@ -15,7 +15,8 @@ import numpy as np
 import scipy.sparse as sp
 from numpy.typing import NDArray
 
-from ocl_sim.solve.active_set import ActiveSet
+from ocl_sim.solve import compiled_rest
+from ocl_sim.solve.active_set import MAX_ACTIVE_SET_ITERATIONS, ActiveSet
 from ocl_sim.solve.banded import BandedCholesky, ColumnCache
 from ocl_sim.solve.chain import ChainElements
 from ocl_sim.solve.contact import ContactTrack
@@ -40,7 +41,9 @@ class StepConstants:
     rest load of droppers slack at rest, or ``None``); in the fast scheme with the compiled
     kernels, ``compiled`` (the factor's compiled substitution) and ``product`` (``S`` row by
     row): the predictor's product and substitution in one call
-    (:meth:`~ocl_sim.solve.kernels.CompiledSubstitution.solve_product`), else ``None``.
+    (:meth:`~ocl_sim.solve.kernels.CompiledSubstitution.solve_product`), else ``None``; with
+    them and without chain elements, ``rest``: the constants of the rest of the step in one
+    compiled call (:func:`~ocl_sim.solve.compiled_rest.rest_of_step`), else ``None``.
     Pantographs: the stack ``pant``, the effective matrix ``Ap``, its inverse and the inverse's
     head rows and columns, the chain elements (``None`` without any), the unit head loads, and
     ``head_extra``: the extra head force at every instant, ``(n_steps + 1, n_p)`` [N], or
@@ -91,6 +94,7 @@ class StepConstants:
     head_extra: FloatArray | None = None
     compiled: CompiledSubstitution | None = None
     product: RowProduct | None = None
+    rest: tuple[tuple, tuple] | None = None
 
     @classmethod
     def build(
@@ -124,6 +128,17 @@ class StepConstants:
             product = RowProduct(S.indptr, S.indices, S.data, n)
             if not product.usable:
                 compiled = product = None
+        height_all = np.nan_to_num(track.static_height_m)
+        Hc = Ap_inv[np.ix_(pant.heads, pant.heads)]
+        rest = None
+        if product is not None and pant.elements.empty:
+            rest = compiled_rest.constants(
+                pant, Ap_inv, Hc, Ap_inv[:, pant.heads], H_ref[pair_pant],
+                pant.heads[pair_pant], height_all, (track.valid, track.dofs, track.shape),
+                pair_pant, [coef.c0, coef.c1, coef.c2, w, coef.d0, coef.d2, w * coef.d1 - alpha,
+                            coef.dt, coef.gamma],
+                with_velocity, aset, MAX_ACTIVE_SET_ITERATIONS,
+            )  # fmt: skip
         return cls(
             coef=coef,
             dt=coef.dt,
@@ -152,7 +167,7 @@ class StepConstants:
             pant=pant,
             Ap=Ap,
             Ap_inv=Ap_inv,
-            Hc=Ap_inv[np.ix_(pant.heads, pant.heads)],
+            Hc=Hc,
             Ap_inv_heads=Ap_inv[:, pant.heads],
             chain=None if pant.elements.empty else pant.elements,
             head_loads=head_loads,
@@ -163,10 +178,11 @@ class StepConstants:
             valid_all=track.valid,
             dofs_all=track.dofs,
             shape_all=track.shape,
-            height_all=np.nan_to_num(track.static_height_m),
+            height_all=height_all,
             head_extra=head_extra,
             compiled=compiled,
             product=product,
+            rest=rest,
         )
 
 

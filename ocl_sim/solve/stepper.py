@@ -27,6 +27,10 @@ except ImportError:  # pragma: no cover - a scipy that renamed its private kerne
 
 
 from ocl_sim.errors import SolverError
+from ocl_sim.solve.active_set import NOT_CONVERGED_MESSAGE, SINGULAR_MESSAGE
+from ocl_sim.solve.banded import ColumnCacheFullError
+from ocl_sim.solve.compiled_active_set import CACHE_FULL, CONVERGED, NEED_COLUMNS, SINGULAR
+from ocl_sim.solve.compiled_rest import rest_of_step
 from ocl_sim.solve.compiled_step import newmark_recurrence
 from ocl_sim.solve.step_state import StepConstants, StepState
 
@@ -36,6 +40,7 @@ __all__ = ["MAX_CHAIN_ITERATIONS", "advance"]
 MAX_CHAIN_ITERATIONS = 40
 
 FloatArray = NDArray[np.float64]
+_NO_EXTRA = np.zeros(0)
 
 
 def _predictor(c: StepConstants, s: StepState) -> None:
@@ -166,11 +171,45 @@ def _newmark_update(c: StepConstants, s: StepState, un: FloatArray, z_new: Float
     s.z = z_new
 
 
+def _compiled_rest(c: StepConstants, s: StepState, i: int, ue: FloatArray) -> bool:
+    """The rest of a fast step by :func:`~ocl_sim.solve.compiled_rest.rest_of_step`; False
+    (nothing changed) where its small system needs a column wider than the cache's slots."""
+    aset, cache = c.aset, c.cache
+    act = s.active.copy()
+    slk = np.zeros(aset.R.size, dtype=np.bool_)
+    slk[s.slack] = True
+    extra = c.head_extra[i] if c.head_extra is not None else _NO_EXTRA
+    F, dz = np.zeros(act.size), np.zeros(c.n_p)
+    cap = act.size * c.dofs_all.shape[2] + 2 * aset.R.size
+    out_dofs, out_coef = np.zeros(cap, dtype=np.intp), np.zeros(cap)
+    status, it, n_out, Fp, z_new, za_new = rest_of_step(
+        i, ue, s.z, s.zv, s.za, s.pM, s.pC, s.v, act, slk, extra, *c.rest, cache.store,
+        cache.clock, F, dz, out_dofs, out_coef,
+    )  # fmt: skip
+    aset.iterations += it
+    if status == NEED_COLUMNS:
+        return False
+    if status != CONVERGED:
+        raise (
+            ColumnCacheFullError()
+            if status == CACHE_FULL
+            else SolverError(SINGULAR_MESSAGE if status == SINGULAR else NOT_CONVERGED_MESSAGE)
+        )
+    s.F, s.active, s.slack = F, act, np.flatnonzero(slk)
+    s.prev_dofs, s.prev_coef, s.prev_Fp = out_dofs[:n_out].copy(), out_coef[:n_out].copy(), Fp
+    s.u_full = ue
+    s.u = ue[: c.n]
+    s.z, s.za = z_new, za_new
+    return True
+
+
 def advance(c: StepConstants, s: StepState, i: int) -> None:
     """Take ``s`` from the end of step ``i − 1`` to the end of step ``i`` (in place)."""
     c.cache.tick()
     ue = s.buffers[i % 2]  # s.u is a view of the other buffer
     _line_predictor(c, s, ue)
+    if c.rest is not None and _compiled_rest(c, s, i, ue):
+        return
     rp = _pantograph_rhs(c, s, i)
     w = c.w
     if c.chain is None:
