@@ -53,6 +53,7 @@ def _wrap(owner, name: str, key: str) -> None:
 #: (owner, attribute, label) of the parts of a step.
 STEP = [
     (stepper, "_line_predictor", "predictor (product + substitution)"),
+    (stepper, "_compiled_rest", "the rest of the step, compiled (fast scheme)"),
     (stepper, "_pantograph_rhs", "pantographs' right-hand side"),
     (stepper, "_newmark_update", "Newmark update"),
     (active_set.ActiveSet, "solve", "small system (contacts, slack droppers)"),

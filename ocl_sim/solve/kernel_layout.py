@@ -23,7 +23,9 @@ class Part:
     :data:`MIN_SEGMENT_ROWS` rows whose band in the factor is at most ``lo`` wide (level 0),
     the others at ``kd`` (level 1); separately for the forward sweep (the row's band) and the
     backward one (the column's). Each level's coefficients are stored row after row:
-    ``Rlo/Rhi[q, k] = L[i, i − 1 − k]``, ``Clo/Chi[q, k] = L[r + 1 + k, r]``.
+    ``Rlo/Rhi[q, k] = L[i, i − 1 − k]``, ``Clo/Chi[q, k] = L[r + 1 + k, r]``; with one level
+    (``lo = kd``) the backward sweep reads the forward's rows instead (``Chi`` is ``Rhi``, padded
+    with ``kd`` zero rows: ``L[r + 1 + k, r] = Rhi[r + 1 + k, k]``), one copy of the factor.
     """
 
     def __init__(self, cb: FloatArray, kd: int, lo: int) -> None:
@@ -34,9 +36,15 @@ class Part:
         R = np.zeros((m, kd))  # R[i, k] = L[i, i − 1 − k]
         for k in range(kd):
             R[k + 1 :, k] = cb[k + 1, : m - k - 1]
-        C = np.ascontiguousarray(cb[1:].T)  # C[r, k] = L[r + 1 + k, r]
-        self.Rlo, self.Rhi, self.fseg = _levels(R, lo)
-        self.Clo, self.Chi, self.bseg = _levels(C, lo)
+        if lo == kd:  # one level: the backward sweep reads the forward's rows (kernel_source)
+            R = np.vstack([R, np.zeros((kd, kd))])  # L[r + 1 + j, r] = R[r + 1 + j, j]
+            self.Rlo, self.Rhi, self.fseg = _levels(R, lo)
+            self.fseg[:, 1] = m  # the padding rows are not substituted
+            self.Clo, self.Chi, self.bseg = self.Rlo, self.Rhi, self.fseg
+        else:
+            C = np.ascontiguousarray(cb[1:].T)  # C[r, k] = L[r + 1 + k, r]
+            self.Rlo, self.Rhi, self.fseg = _levels(R, lo)
+            self.Clo, self.Chi, self.bseg = _levels(C, lo)
         self.y = np.zeros(m + 2 * kd)  # kd zeros before and after the unknowns
 
     @property
@@ -120,7 +128,7 @@ class RowProduct:
 
     Each row keeps the columns where ``M`` or ``C`` has an entry (ascending, padded with the
     row's own index and zero coefficients to the longest row's ``k``) and the coefficients of
-    both on them, stored ``(k, n)``. A row's sum runs over ``M``'s terms and then ``C``'s in
+    both on them, stored ``(n, k)``. A row's sum runs over ``M``'s terms and then ``C``'s in
     ascending column, as scipy's CSR product of ``[M C]`` does; the terms of the union that one
     matrix lacks add an exact zero.
 
@@ -157,21 +165,21 @@ class RowProduct:
         self._fill(np.bincount(u_row, minlength=n), u_row, u_col, dM, dC)
 
     def _fill(self, count, rows, cols, dM, dC) -> None:
-        """The ``(k, n)`` arrays from the union's entries, sorted by row and column."""
+        """The ``(n, k)`` arrays from the union's entries, sorted by row and column (each
+        row's ``k`` entries side by side: three streams for the forward sweep to read)."""
         n = self.n
-        self.k = int(count.max(initial=1))
+        self.k = k = int(count.max(initial=1))
         flat = np.arange(rows.size) - np.repeat(np.cumsum(count) - count, count)
-        flat *= n
-        flat += rows  # position (place in the row, row) in the (k, n) arrays
-        cols_flat = np.tile(np.arange(n, dtype=np.uint32), self.k)
+        flat += rows * k  # position (row, place in the row) in the (n, k) arrays
+        cols_flat = np.repeat(np.arange(n, dtype=np.uint32), k)
         cols_flat[flat] = cols
-        self.cols = cols_flat.reshape(self.k, n)
-        self.dM = np.zeros(self.k * n)
+        self.cols = cols_flat.reshape(n, k)
+        self.dM = np.zeros(n * k)
         self.dM[flat] = dM
-        self.dM = self.dM.reshape(self.k, n)
-        self.dC = np.zeros(self.k * n)
+        self.dM = self.dM.reshape(n, k)
+        self.dC = np.zeros(n * k)
         self.dC[flat] = dC
-        self.dC = self.dC.reshape(self.k, n)
+        self.dC = self.dC.reshape(n, k)
 
     @property
     def usable(self) -> bool:

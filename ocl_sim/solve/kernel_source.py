@@ -24,11 +24,14 @@ from __future__ import annotations
 __all__ = ["source"]
 
 
-def _far(row: str, level: int) -> str:
+def _far(row: str, level: int, shared: bool = False) -> str:
     """``T[row, level−1]·x{level} + … + T[row, 1]·x2``: the terms beyond the newest, the
     farthest first (``x{j}`` holds the unknown ``j`` rows back, or ahead in the backward
-    sweep)."""
-    terms = [f"T[{row}, {j}] * x{j + 1}" for j in range(level - 1, 0, -1)]
+    sweep); ``shared``: the backward sweep on the forward's rows, ``T[row + 1 + j, j]``."""
+    terms = [
+        f"T[{row} + {j + 1}, {j}] * x{j + 1}" if shared else f"T[{row}, {j}] * x{j + 1}"
+        for j in range(level - 1, 0, -1)
+    ]
     return " + ".join(terms) or "0.0"
 
 
@@ -45,13 +48,13 @@ def _sweep_forward(level: int, name: str, k: int) -> str:
     lines = [f"T = {name}[off:]", "z = y[a0:]", "iv = invd[a0:b0]"]
     lines.append("; ".join(f"x{j} = z[KD - {j}]" for j in range(1, level + 1)))
     if k:
-        lines += ["cs = cols[:, a + a0:]", "ms = dM[:, a + a0:]", "ns = dC[:, a + a0:]"]
+        lines += ["cs = cols[a + a0:]", "ms = dM[a + a0:]", "ns = dC[a + a0:]"]
     lines += ["for i in range(iv.size):"]
     if k:
-        lines.append("    " + "; ".join(f"c{j} = cs[{j}, i]" for j in range(k)))
+        lines.append("    " + "; ".join(f"c{j} = cs[i, {j}]" for j in range(k)))
         lines.append("    s = 0.0")
-        lines += [f"    s += ms[{j}, i] * pM[c{j}]" for j in range(k)]
-        lines += [f"    s += ns[{j}, i] * pC[c{j}]" for j in range(k)]
+        lines += [f"    s += ms[i, {j}] * pM[c{j}]" for j in range(k)]
+        lines += [f"    s += ns[i, {j}] * pC[c{j}]" for j in range(k)]
     rhs = "s" if k else "z[KD + i]"
     lines.append(f"    v = ({rhs} - ({far}) - T[i, 0] * x1) * iv[i]")
     lines.append("    z[KD + i] = v")
@@ -59,8 +62,11 @@ def _sweep_forward(level: int, name: str, k: int) -> str:
     return "".join(f"            {line}\n" for line in lines)
 
 
-def _sweep_backward(level: int, name: str) -> str:
-    far = _far("r", level)
+def _sweep_backward(level: int, name: str, shared: bool = False) -> str:
+    # shared: the forward sweep's rows serve the backward one, L[r + 1 + j, r] = R[r + 1 + j, j]
+    # (one copy of the factor streamed instead of two; only for one level, the rows padded)
+    far = _far("r", level, shared)
+    newest = "T[r + 1, 0]" if shared else "T[r, 0]"
     lines = [
         f"T = {name}[off:]",
         "z = y[a0:]",
@@ -68,7 +74,7 @@ def _sweep_backward(level: int, name: str) -> str:
         "e = iv.size",
         "; ".join(f"x{j} = z[e + {j - 1}]" for j in range(1, level + 1)),
         "for r in range(e - 1, -1, -1):",
-        f"    v = (z[r] - ({far}) - T[r, 0] * x1) * iv[r]",
+        f"    v = (z[r] - ({far}) - {newest} * x1) * iv[r]",
         "    z[r] = v",
         "    " + _shift(level, "v"),
     ]
@@ -106,7 +112,7 @@ def backward(Clo, Chi, seg, invd, y):
         a0, b0, level, off = seg[t, 0], seg[t, 1], seg[t, 2], seg[t, 3]
         if level == 0:
 {_sweep_backward(lo, "Clo")}        else:
-{_sweep_backward(kd, "Chi")}
+{_sweep_backward(kd, "Chi", shared=lo == kd)}
 
 @numba.njit(boundscheck=False, nogil=True, cache=True)
 def one({part}{extra}):
