@@ -155,3 +155,20 @@ def test_a_singular_system_is_a_clear_error(factor, monkeypatch):
     kw["head_compliance"] = np.zeros((2, 2))
     with pytest.raises(SolverError, match="singular"):
         aset.solve(**kw)
+
+
+def test_columns_wider_than_the_slots_go_through_python_and_agree(factor, monkeypatch):
+    # slots of 4 entries: every column is wider, the compiled call hands the set back, the
+    # cache grows its store from Python, and the result is the Python path's
+    results = {}
+    for compiled in (False, True):
+        monkeypatch.setattr(active_set, "_use_compiled", lambda c=compiled: c)
+        aset, kw = _case(factor, 4)
+        aset.cache = ColumnCache(factor, capacity=256, half_width=2)
+        assert aset.cache.width == 4
+        kw["u_lin"] = kw["u_lin"].copy()
+        results[compiled] = (aset.solve(**kw), aset.cache.width)
+    (py, w_py), (nb, w_nb) = results[False], results[True]
+    assert w_nb == w_py == N  # grown to the full width, as from Python
+    np.testing.assert_array_equal(nb[2], py[2])
+    np.testing.assert_allclose(nb[1], py[1], rtol=0, atol=ROUND_OFF * np.abs(py[1]).max())
