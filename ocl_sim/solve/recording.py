@@ -207,6 +207,7 @@ class Recorder:
         self.prb = np.zeros((n_steps + 1, self.prb_dofs.shape[0]))
         self.n_slack = np.zeros(n_steps + 1, dtype=np.intp)
         self._ground_idx = np.full(self.sup_idx.size, line.ground, dtype=np.intp)  # ue = 0 there
+        self._compiled = kernels.available()
 
     def record(self, i: int, ue: NDArray, F_pairs: NDArray, z_now: NDArray, n_slack: int) -> None:
         """Step ``i``: line displacement ``ue`` (solver numbering, with the ground entry)."""
@@ -221,7 +222,7 @@ class Recorder:
             sup.data[:, i] = ue[self.sup_idx]
         elif sup.whole and self.sup_dofs.size:
             sup.data[:, i] = np.einsum("sk,sk->s", self.sup_N, ue[self.sup_dofs])
-        elif self.sup_dofs.size and self.sup_nodal and self.section._compiled:
+        elif self.sup_dofs.size and self.sup_nodal and self._compiled:
             put_differences(sup, i, ue, self.sup_idx, self._ground_idx)
         elif self.sup_dofs.size:
             rows = sup.rows_at(i)
