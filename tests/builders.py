@@ -41,6 +41,8 @@ from ocl_sim.model.geometry import (
 from ocl_sim.model.model import Model
 from ocl_sim.results.contract import Summary
 from ocl_sim.results.pantograph_results import PantographResult
+from ocl_sim.solve.dynamic import simulate
+from ocl_sim.solve.settings import PantographInput
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIOS = ROOT / "scenarios"
@@ -158,6 +160,24 @@ def simple_line(
 
 
 # -- scenario text ----------------------------------------------------------------------------
+def two_mass_passage(equilibrium, settings, duration_s: float = 0.4):
+    """A passage of a two-mass pantograph (7.5 + 15 kg, 120 N) at 60 m/s along the line of a
+    static equilibrium (``solve_equilibrium(simple_line(...))``): the small dynamic run the
+    solver's compiled-against-Python tests compare."""
+    mass, damping = np.diag([7.5, 15.0]), np.diag([45.0, 100.0])
+    stiffness = np.array([[7e3, -7e3], [-7e3, 7160.0]])
+    pant = PantographInput("p", mass, damping, stiffness, 120.0, 60.0)
+    return simulate(
+        equilibrium.model,
+        equilibrium.dropper_reference_tension_N,
+        equilibrium.w_m,
+        [pant],
+        60.0,
+        duration_s,
+        settings,
+    )
+
+
 def short_scenario_text(name: str = "short_id1", static: bool = True) -> str:
     """A copy of annexA_id1 that runs in seconds: 10 spans, one pantograph, a 2-span analysis
     section (the checks against Table A.6 still made; the static check of Table A.2 unless

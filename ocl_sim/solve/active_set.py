@@ -248,15 +248,12 @@ class ActiveSet:
         F, dz = np.zeros(n_q), np.zeros(n_p)
         cap = dofs.size + 2 * n_d
         out_dofs, out_coef = np.zeros(cap, dtype=np.intp), np.zeros(cap)
+        line = self.compiled_constants(MAX_ACTIVE_SET_ITERATIONS)
         done = 0
         while True:
             status, it, n_out = solve_dynamic(
-                u, u0, valid, dofs, shape, offset, pair_pant, n_p, act, slk, Hc,
-                cache.factor.factor, cache.half_width, WINDOW_TOLERANCE, cache.store, cache.lo,
-                cache.hi, cache.owner, cache.used, cache.slot_of, cache.free, cache.counts,
-                cache.clock, self.ground, self.up, self.low, self.R, self.kt, self.rho,
-                self.can_slack, self.kc, self.w, MAX_ACTIVE_SET_ITERATIONS, done, F, dz,
-                out_dofs, out_coef,
+                u, u0, valid, dofs, shape, offset, pair_pant, n_p, act, slk, Hc, cache.store,
+                cache.clock, line, done, F, dz, out_dofs, out_coef,
             )  # fmt: skip
             done += it
             self.iterations += it
@@ -268,6 +265,19 @@ class ActiveSet:
             if status != NEED_COLUMNS:
                 raise SolverError(SINGULAR_MESSAGE if status == SINGULAR else NOT_CONVERGED_MESSAGE)
             cache.slots(out_dofs[:n_out])  # the trial set's columns, computed where missing
+
+    def compiled_constants(self, max_iterations: int) -> tuple:
+        """What :func:`~ocl_sim.solve.compiled_active_set.solve_dynamic` reads of this set and
+        its column cache besides the cache's store and clock (which change): ``(factor,
+        half_width, tol, lo, hi, owner, used, slot_of, free, counts, ground, up, low, R, kt, rho,
+        can_slack, kc, w, max_iterations)``."""
+        cache = self.cache
+        return (
+            cache.factor.factor, int(cache.half_width), WINDOW_TOLERANCE, cache.lo, cache.hi,
+            cache.owner, cache.used, cache.slot_of, cache.free, cache.counts, int(self.ground),
+            self.up, self.low, self.R, self.kt, self.rho, self.can_slack, float(self.kc),
+            float(self.w), int(max_iterations),
+        )  # fmt: skip
 
     def _rows(self, m: int) -> NDArray[np.intp]:
         r = self._row_cache.get(m)

@@ -115,10 +115,8 @@ def _change(  # pragma: no cover - compiled
 
 @numba.njit(cache=True, nogil=True)
 def solve_dynamic(  # noqa: PLR0913, PLR0912, PLR0915 - one compiled iteration, its data flat
-    u, u0, valid, dofs, shape, offset, pair_pant, n_p, active, slack, Hc,
-    factor, half_width, tol, store, lo, hi, owner, used, slot_of, free, counts, clock, ground,
-    up, low, R, kt, rho, can_slack, kc, w, max_iterations, done,
-    F, dz, out_dofs, out_coef,
+    u, u0, valid, dofs, shape, offset, pair_pant, n_p, active, slack, Hc, store, clock, line,
+    done, F, dz, out_dofs, out_coef,
 ):  # fmt: skip  # pragma: no cover - compiled
     """One step's consistent contact / slack-dropper set (see the module docstring).
 
@@ -134,14 +132,18 @@ def solve_dynamic(  # noqa: PLR0913, PLR0912, PLR0915 - one compiled iteration, 
         trial sets on :data:`NEED_COLUMNS`).
     Hc
         ``(A_p⁻¹)[heads, heads]``.
-    factor, half_width, tol, store, lo, hi, owner, used, slot_of, free, counts, clock
-        The column cache: the factor of ``A`` and the first half-width and tolerance of a
-        column's window (:func:`~ocl_sim.solve.compiled_column.fill_slot`), its arrays and clock
-        (``used`` marked for the columns used, missing ones computed into their slots).
-    ground, up, low, R, kt, rho, can_slack, kc, w
-        As in :class:`~ocl_sim.solve.active_set.ActiveSet`.
-    max_iterations, done
-        Iterations allowed in all and already taken (by earlier calls of this step).
+    store, clock
+        The column cache's store and clock (they change between steps).
+    line
+        :meth:`~ocl_sim.solve.active_set.ActiveSet.compiled_constants`:
+        ``(factor, half_width, tol, lo, hi, owner, used, slot_of, free, counts, ground, up, low,
+        R, kt, rho, can_slack, kc, w, max_iterations)`` — the factor of ``A`` and the first
+        half-width and tolerance of a column's window
+        (:func:`~ocl_sim.solve.compiled_column.fill_slot`), the cache's arrays (``used`` marked
+        for the columns used, missing ones computed into their slots), the droppers, the
+        penalty, the weight and the iterations allowed in all.
+    done
+        Iterations already taken (by earlier calls of this step).
     F, dz, out_dofs, out_coef
         Outputs: pair forces, head displacements, the DOFs and coefficients of the line force
         of the nonlinear terms (the set's DOFs on :data:`NEED_COLUMNS`).
@@ -151,6 +153,8 @@ def solve_dynamic(  # noqa: PLR0913, PLR0912, PLR0915 - one compiled iteration, 
     status, iterations, n_out
         A return code, the iterations taken by this call, the number of ``out_dofs``.
     """
+    (factor, half_width, tol, lo, hi, owner, used, slot_of, free, counts, ground, up, low, R, kt,
+     rho, can_slack, kc, w, max_iterations) = line  # fmt: skip
     n_q, k = dofs.shape
     n_d = R.size
     kk = max(k, 2)

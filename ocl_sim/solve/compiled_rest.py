@@ -16,7 +16,6 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from ocl_sim.solve.banded import WINDOW_TOLERANCE
 from ocl_sim.solve.compiled_active_set import CONVERGED, solve_dynamic
 from ocl_sim.solve.compiled_step import recur
 
@@ -58,9 +57,10 @@ def rest_of_step(  # pragma: no cover - compiled
         height_all, valid_all, dofs_all, shape_all, pair_pant, scalars, with_velocity)``,
         ``scalars = [c0, c1, c2, w, d0, d2, pC_v, dt, gam]``.
     line_consts
-        The small system's and the column cache's arrays, as
-        :func:`~ocl_sim.solve.compiled_active_set.solve_dynamic` takes them (``store`` and
-        ``clock`` apart: they change).
+        The small system's and the column cache's arrays
+        (:meth:`~ocl_sim.solve.active_set.ActiveSet.compiled_constants`), passed on to
+        :func:`~ocl_sim.solve.compiled_active_set.solve_dynamic` (``store`` and ``clock``
+        apart: they change).
     F, dz, out_dofs, out_coef
         Outputs of the small system.
 
@@ -72,8 +72,6 @@ def rest_of_step(  # pragma: no cover - compiled
     """
     (Mp, Cp, head_force, heads, Ap_inv, Ap_inv_heads, Hc, H_pairs, head_of_pair, height_all,
      valid_all, dofs_all, shape_all, pair_pant, sc, with_velocity) = consts  # fmt: skip
-    (factor, half_width, tol, lo, hi, owner, used, slot_of, free, counts, ground, up, low, R, kt,
-     rho, can_slack, kc, max_iterations) = line_consts  # fmt: skip
     c0, c1, c2, w, d0, d2, pC_v, dt, gam = (sc[0], sc[1], sc[2], sc[3], sc[4], sc[5], sc[6],
                                             sc[7], sc[8])  # fmt: skip
     n_z = z.size
@@ -102,10 +100,8 @@ def rest_of_step(  # pragma: no cover - compiled
             x += shape[q, j] * u0[q, j]
         offset[q] = H_pairs[q] + z_lin[head_of_pair[q]] - height_all[i, q] - x
     status, it, n_out = solve_dynamic(
-        ue, u0, valid, dofs, shape, offset, pair_pant, n_p, active, slack, Hc,
-        factor, half_width, tol, store, lo, hi, owner, used, slot_of, free, counts, clock,
-        ground, up, low, R, kt, rho, can_slack, kc, w, max_iterations, 0,
-        F, dz, out_dofs, out_coef,
+        ue, u0, valid, dofs, shape, offset, pair_pant, n_p, active, slack, Hc, store, clock,
+        line_consts, 0, F, dz, out_dofs, out_coef,
     )  # fmt: skip
     Fp = np.zeros(n_p)
     z_new = np.empty(0)
@@ -142,11 +138,4 @@ def constants(  # noqa: PLR0913 - the run's arrays, packed once
         H_pairs, head_of_pair, height_all, valid_all, dofs_all, shape_all, pair_pant,
         np.asarray(scalars, dtype=float), bool(with_velocity),
     )  # fmt: skip
-    cache = aset.cache
-    line = (
-        cache.factor.factor, int(cache.half_width), WINDOW_TOLERANCE, cache.lo, cache.hi,
-        cache.owner, cache.used, cache.slot_of, cache.free, cache.counts, int(aset.ground),
-        aset.up, aset.low, aset.R, aset.kt, aset.rho, aset.can_slack, float(aset.kc),
-        int(max_iterations),
-    )  # fmt: skip
-    return consts, line
+    return consts, aset.compiled_constants(max_iterations)

@@ -125,10 +125,8 @@ def test_the_cycling_guard_changes_one_item_at_a_time_to_the_same_set(factor, se
     u = kw["u_lin"]
     status, it, n_out = compiled_active_set.solve_dynamic(
         u, u[kw["dofs"]], kw["valid"], kw["dofs"], kw["shape"], kw["offset"], kw["pair_pant"], 2,
-        act, slk, kw["head_compliance"], cache.factor.factor, cache.half_width, 1e-17,
-        cache.store, cache.lo, cache.hi, cache.owner, cache.used, cache.slot_of, cache.free,
-        cache.counts, cache.clock, N, a2.up, a2.low, a2.R, a2.kt, a2.rho, a2.can_slack, a2.kc,
-        a2.w, 100, 51, F, dz, out_dofs, out_coef,
+        act, slk, kw["head_compliance"], cache.store, cache.clock, a2.compiled_constants(100),
+        51, F, dz, out_dofs, out_coef,
     )  # fmt: skip
     assert status == compiled_active_set.CONVERGED
     np.testing.assert_array_equal(act, ref[2])

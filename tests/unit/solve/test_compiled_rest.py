@@ -1,16 +1,15 @@
 """The rest of a fast step in one compiled call (ocl_sim.solve.compiled_rest) against the Python
-steps it replaces: the same passage to round-off, with and without an extra head force."""
+steps it replaces: the same passage to round-off."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
-from builders import simple_line
+from builders import simple_line, two_mass_passage
 
 from ocl_sim.solve import stepper
-from ocl_sim.solve.dynamic import simulate
 from ocl_sim.solve.equilibrium import solve_equilibrium
-from ocl_sim.solve.settings import DynamicSettings, PantographInput
+from ocl_sim.solve.settings import DynamicSettings
 
 SETTINGS = DynamicSettings(1e-3, 1e6, 0.0125, 1e-4)
 
@@ -20,7 +19,7 @@ def equilibrium():
     return solve_equilibrium(simple_line(n_spans=7, h=0.25))
 
 
-def _passage(equilibrium, monkeypatch, compiled: bool, **kw):
+def _passage(equilibrium, monkeypatch, compiled: bool):
     calls = []
     original = stepper._compiled_rest
 
@@ -29,19 +28,7 @@ def _passage(equilibrium, monkeypatch, compiled: bool, **kw):
         return original(c, s, i, ue) if compiled else False
 
     monkeypatch.setattr(stepper, "_compiled_rest", rest)
-    mass, damping = np.diag([7.5, 15.0]), np.diag([45.0, 100.0])
-    stiffness = np.array([[7e3, -7e3], [-7e3, 7160.0]])
-    pant = PantographInput("p", mass, damping, stiffness, 120.0, 60.0)
-    sim = simulate(
-        equilibrium.model,
-        equilibrium.dropper_reference_tension_N,
-        equilibrium.w_m,
-        [pant],
-        60.0,
-        0.4,
-        SETTINGS,
-        **kw,
-    )
+    sim = two_mass_passage(equilibrium, SETTINGS)
     return sim.series, calls
 
 

@@ -12,15 +12,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.sparse as sp
-from builders import simple_line
+from builders import simple_line, two_mass_passage
 from scipy.linalg import lapack
 
 from ocl_sim.solve import kernels
 from ocl_sim.solve.banded import BandedCholesky
-from ocl_sim.solve.dynamic import simulate
 from ocl_sim.solve.equilibrium import solve_equilibrium
 from ocl_sim.solve.line_system import LineSystem
-from ocl_sim.solve.settings import DynamicSettings, HHTCoefficients, PantographInput
+from ocl_sim.solve.settings import DynamicSettings, HHTCoefficients
 
 #: Round-off of a substitution of ~10⁴ rows relative to the solution's largest entry: a few
 #: ulps per row operation, far below any physical digit.
@@ -124,20 +123,8 @@ def test_an_unwritable_cache_folder_compiles_in_memory(tmp_path, monkeypatch):
 
 def test_a_passage_with_the_kernels_agrees_with_one_without(equilibrium, monkeypatch):
     # the two-mass pantograph of test_blas_threads.py, 120 N, at 60 m/s
-    mass, damping = np.diag([7.5, 15.0]), np.diag([45.0, 100.0])
-    pant = PantographInput("p", mass, damping, np.array([[7e3, -7e3], [-7e3, 7160.0]]), 120.0, 60.0)
-
     def passage():
-        sim = simulate(
-            equilibrium.model,
-            equilibrium.dropper_reference_tension_N,
-            equilibrium.w_m,
-            [pant],
-            60.0,
-            0.4,
-            SETTINGS,
-        )
-        return sim.series.contact_force_N[0]
+        return two_mass_passage(equilibrium, SETTINGS).series.contact_force_N[0]
 
     with_kernels = passage()
     monkeypatch.setenv("OCL_SIM_COMPILED", "0")
