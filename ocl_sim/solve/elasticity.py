@@ -31,7 +31,9 @@ from numpy.typing import NDArray
 from ocl_sim.model.elements import hermite_shape
 from ocl_sim.model.mesh import locate
 from ocl_sim.model.model import Model
+from ocl_sim.solve.banded import BandedCholesky
 from ocl_sim.solve.equilibrium import slack_at_rest_force_N
+from ocl_sim.solve.line_system import chainage_of_dofs
 
 __all__ = ["PerturbationSolver", "Uplift"]
 
@@ -40,6 +42,44 @@ MAX_ACTIVE_SET_ITERATIONS = 200
 RESPONSE_CHUNK = 8
 #: Dropper force [N] below which a dropper counts as slack (guards against round-off flips).
 SLACK_TOLERANCE_N = 1e-9
+#: Half-bandwidth in the chainage numbering above which the taut stiffness is factorised by
+#: SuperLU instead of the banded Cholesky factor (:class:`StaticFactor`).
+MAX_BAND = 64
+
+
+class StaticFactor:
+    """``K⁻¹ b`` of the taut stiffness on the free DOFs: one factorisation, many solves.
+
+    Numbered by chainage (all wires interleaved, :func:`~ocl_sim.solve.line_system.
+    chainage_of_dofs`) the stiffness is banded with a half-bandwidth of a few DOFs, and LAPACK's
+    banded Cholesky (:class:`~ocl_sim.solve.banded.BandedCholesky`) solves it in ``O(n·kd)``:
+    ≈ 5 times faster per right-hand side than SuperLU on the model's numbering
+    (docs/benchmarks.md, "The elasticity on the banded factor"). Where the numbered band is
+    wider than :data:`MAX_BAND` or the matrix is not positive definite, SuperLU as before; the
+    two agree to round-off.
+    """
+
+    def __init__(self, K: sp.spmatrix, x_m: NDArray[np.float64]) -> None:
+        self.perm = np.argsort(x_m, kind="stable")
+        self._banded: BandedCholesky | None = None
+        self._lu = None
+        Kp = sp.coo_matrix(sp.csr_matrix(K)[self.perm][:, self.perm])
+        band = int(np.max(np.abs(Kp.row - Kp.col), initial=0))
+        if band <= MAX_BAND:
+            try:
+                self._banded = BandedCholesky(Kp)
+            except np.linalg.LinAlgError:
+                self._banded = None
+        if self._banded is None:
+            self._lu = spla.splu(sp.csc_matrix(K))
+
+    def solve(self, b: NDArray[np.float64]) -> NDArray[np.float64]:
+        """``K⁻¹ b`` (``b`` of shape ``(n,)`` or ``(n, k)``)."""
+        if self._banded is None:
+            return self._lu.solve(b)
+        x = np.empty_like(b, dtype=float)
+        x[self.perm] = self._banded.solve(np.asarray(b, dtype=float)[self.perm])
+        return x
 
 
 @dataclass(frozen=True, eq=False)
@@ -96,7 +136,7 @@ class PerturbationSolver:
         self._pos = np.full(model.n_dof, -1, dtype=np.intp)
         self._pos[self.free] = np.arange(self.free.size)
         K = model.K.tocsr()[self.free][:, self.free]
-        self._lu = spla.splu(sp.csc_matrix(K))
+        self._lu = StaticFactor(K, chainage_of_dofs(model)[self.free])
         d = model.droppers
         # free-DOF position of each dropper end; a fixed end points at an appended zero
         n_free = self.free.size

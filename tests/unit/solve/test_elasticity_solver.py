@@ -124,3 +124,35 @@ def test_registration_stiffness_of_the_steady_arm():
     i = int(np.argmin(np.abs(arm.x_m - x0)))
     alone = 1 / (1 / c0 + arm.stiffness_N_m[i])
     assert alone * (1 - 1e-3) < e1.uplift_m / 200.0 < alone
+
+
+def test_static_factor_banded_agrees_with_superlu_and_falls_back():
+    """The taut stiffness solved on its banded Cholesky factor in the chainage numbering agrees
+    with SuperLU to round-off (both backward stable on an SPD matrix of modest condition); a
+    band wider than MAX_BAND or a matrix that is not positive definite goes to SuperLU."""
+    from ocl_sim.solve import elasticity
+    from ocl_sim.solve.line_system import chainage_of_dofs
+
+    eq, solver = _solver(simple_line())
+    m = eq.model
+    K = m.K.tocsr()[solver.free][:, solver.free]
+    x = chainage_of_dofs(m)[solver.free]
+    banded = elasticity.StaticFactor(K, x)
+    assert banded._banded is not None
+    b = np.random.default_rng(1).standard_normal((solver.free.size, 3))
+    lu = spla.splu(sp.csc_matrix(K))
+    ref = lu.solve(b)
+    # round-off of a backward-stable solve: a few ulps times the condition number (1-norm,
+    # estimated: ‖K‖₁ ‖K⁻¹‖₁)
+    n = K.shape[0]
+    inv = spla.LinearOperator((n, n), matvec=lu.solve, rmatvec=lu.solve, dtype=float)
+    cond = spla.onenormest(sp.csc_matrix(K)) * spla.onenormest(inv)
+    tol = 100 * np.finfo(float).eps * cond
+    for got in (banded.solve(b), np.stack([banded.solve(b[:, j]) for j in range(3)], axis=1)):
+        assert np.abs(got - ref).max() <= tol * np.abs(ref).max()
+    reversed_x = elasticity.StaticFactor(K, np.random.default_rng(2).permutation(x.size) * 1.0)
+    assert reversed_x._banded is None and reversed_x._lu is not None  # numbering without a band
+    shifted = (K - 2.0 * sp.diags(K.diagonal())).tocsr()  # symmetric, not positive definite
+    indefinite = elasticity.StaticFactor(shifted, x)
+    assert indefinite._banded is None
+    np.testing.assert_array_equal(indefinite.solve(b), spla.splu(sp.csc_matrix(shifted)).solve(b))
