@@ -85,12 +85,16 @@ def source(kd: int, lo: int, k: int) -> str:
     """The kernels' module for half-bandwidth ``kd``, lower level ``lo`` and product rows of
     ``k`` entries (``k = 0``: the plain substitution of a given right-hand side)."""
     extra = ", cols, dM, dC, pM, pC, a" if k else ""
+    # with a product, each thread also writes the rows it owns into out[dst : dst + count]
+    # from its unknowns y[KD + src :] (in the thread, where the rows are still in its cache)
+    copy = ", out, src, dst, count" if k else ""
     part = "Rlo, Rhi, fseg, Clo, Chi, bseg, invd, y"
     p0, p1 = (", ".join(f"{x}{t}" for x in part.split(", ")) for t in "01")
-    tail = ", cols, dM, dC, pM, pC" if k else ""
-    two_args = f"{p0}, {'a0, ' if k else ''}{p1}{', a1' if k else ''}{tail}"
-    call0 = p0 + (", cols, dM, dC, pM, pC, a0" if k else "")
-    call1 = p1 + (", cols, dM, dC, pM, pC, a1" if k else "")
+    tail = ", cols, dM, dC, pM, pC, out" if k else ""
+    two_args = f"{p0}, {'a0, s0, d0, n0, ' if k else ''}{p1}{', a1, s1, d1, n1' if k else ''}{tail}"
+    call0 = p0 + (", cols, dM, dC, pM, pC, a0, out, s0, d0, n0" if k else "")
+    call1 = p1 + (", cols, dM, dC, pM, pC, a1, out, s1, d1, n1" if k else "")
+    out_copy = "\n    for r in range(count):\n        out[dst + r] = y[KD + src + r]" if k else ""
     return f'''"""Substitution kernels: half-bandwidth {kd}, lower level {lo}, product rows {k}
 (generated: ocl_sim.solve.kernel_source)."""
 import numba
@@ -115,9 +119,9 @@ def backward(Clo, Chi, seg, invd, y):
 {_sweep_backward(kd, "Chi", shared=lo == kd)}
 
 @numba.njit(boundscheck=False, nogil=True, cache=True)
-def one({part}{extra}):
+def one({part}{extra}{copy}):
     forward(Rlo, Rhi, fseg, invd, y{extra})
-    backward(Clo, Chi, bseg, invd, y[KD:])
+    backward(Clo, Chi, bseg, invd, y[KD:]){out_copy}
 
 
 @numba.njit(parallel=True, nogil=True, cache=True)

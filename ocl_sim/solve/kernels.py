@@ -235,25 +235,22 @@ class CompiledSubstitution:
 
     def solve_product(self, product: RowProduct, pM: FloatArray, pC: FloatArray, out: FloatArray):
         """``out = A⁻¹ (M pM + C pC)`` (:class:`RowProduct`): each thread forms the rows of
-        the right-hand side its half needs as it substitutes them. The same numbers, to the
-        bit, as scipy's product followed by :meth:`solve_inplace`."""
+        the right-hand side its half needs as it substitutes them, and writes the rows it owns
+        into ``out`` (contiguous, length ``n``) itself. The same numbers, to the bit, as
+        scipy's product followed by :meth:`solve_inplace`."""
         mod = _kernels(self.kd, self.lo, product.k)
-        kd, n, h, m = self.kd, self.n, self.half, self.margin
+        n, h, m = self.n, self.half, self.margin
         ell = product.cols, product.dM, product.dC, pM, pC
         if self.parts is None:
-            w = self.whole
-            mod.one(*w.args, *ell, 0)
-            out[:] = w.y[kd : kd + n]
+            mod.one(*self.whole.args, *ell, 0, out, 0, 0, n)
             return out
         p0, p1 = self.parts
         if self._parallel():
             try:
-                mod.two(*p0.args, 0, *p1.args, h - m, *ell)
+                mod.two(*p0.args, 0, 0, 0, h, *p1.args, h - m, m, h, n - h, *ell, out)
             finally:
                 _launch.release()
         else:
-            mod.one(*p0.args, *ell, 0)
-            mod.one(*p1.args, *ell, h - m)
-        out[:h] = p0.y[kd : kd + h]
-        out[h:] = p1.y[kd + m : kd + m + n - h]
+            mod.one(*p0.args, *ell, 0, out, 0, 0, h)
+            mod.one(*p1.args, *ell, h - m, out, m, h, n - h)
         return out
