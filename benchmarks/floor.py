@@ -20,7 +20,10 @@ Prints one JSON line for a scenario's line (default ``scenarios/annexA_id2.yaml`
    contact, the droppers, the recording and Python's share come on top);
 4. with ``--compiled``: the same substitution on the step's DOFs by the solver's compiled
    kernels (:mod:`ocl_sim.solve.kernels`), on one chain and as its two independent halves on
-   two threads and on one (:func:`compiled_substitution_ms`).
+   two threads and on one (:func:`compiled_substitution_ms`), and the whole predictor of a
+   fast step as the solver runs it, the product ``M pM + C pC`` formed in the forward sweep
+   (:func:`compiled_predictor_ms`), with ``predictor_realtime_bound`` = ``time_step_s /
+   predictor_ms``: the real-time factor the step could reach if nothing else in it cost.
 
 Usage: ``python benchmarks/floor.py [SCENARIO] [--method direct|window] [--cutoffs-Hz 20 50
 100] [--compiled]``. The figures and what they mean for issue 19 are in docs/benchmarks.md
@@ -89,6 +92,40 @@ def compiled_substitution_ms(A, repeats: int = 500) -> dict[str, float]:
             times.append(time.perf_counter() - t)
         out[name] = round(float(np.median(times)) * 1e3, 4)
     return out
+
+
+def compiled_predictor_ms(A, M, C, repeats: int = 500) -> dict[str, float]:
+    """The whole predictor of a fast step as the solver runs it: ``A⁻¹ (M pM + C pC)``, the
+    product formed inside the forward sweep, both halves on two threads
+    (:meth:`ocl_sim.solve.kernels.CompiledSubstitution.solve_product`), median [ms]; checked
+    against scipy's product and LAPACK's ``dpbtrs`` (1e-12 of the solution's largest entry)."""
+    from ocl_sim.solve.banded import BandedCholesky
+    from ocl_sim.solve.kernels import CompiledSubstitution, RowProduct
+
+    factor = BandedCholesky(A)
+    sub = CompiledSubstitution(factor._band, factor.factor, factor.split_margin())
+    n = factor.n
+    S = sp.hstack([M, C]).tocsr()
+    S.sum_duplicates()
+    S.sort_indices()
+    product = RowProduct(S.indptr, S.indices, S.data, n)
+    rng = np.random.default_rng(1)
+    pM, pC = rng.standard_normal(n), rng.standard_normal(n)
+    ref, _ = lapack.dpbtrs(factor.factor, S @ np.concatenate([pM, pC]), lower=1)
+    out = np.empty(n)
+    sub.solve_product(product, pM, pC, out)
+    if np.abs(out - ref).max() > 1e-12 * np.abs(ref).max():
+        raise RuntimeError("the compiled predictor disagrees with scipy's product and dpbtrs")
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        sub.solve_product(product, pM, pC, out)
+        times.append(time.perf_counter() - t)
+    return {
+        "predictor_ms": round(float(np.median(times)) * 1e3, 4),
+        "predictor_min_ms": round(float(np.min(times)) * 1e3, 4),
+        "predictor_ns_per_row": round(float(np.median(times)) / n * 1e9, 2),
+    }
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -165,6 +202,13 @@ def main(argv: list[str] | None = None) -> int:
         coef = HHTCoefficients.hht(dt, prep.settings.hht_alpha)
         A = sp.csr_matrix(coef.effective(line.M, line.C, line.K))
         out["compiled"] = compiled_substitution_ms(sp.csr_matrix(A[lo:hi, lo:hi]))
+        pred = compiled_predictor_ms(
+            sp.csr_matrix(A[lo:hi, lo:hi]),
+            sp.csr_matrix(line.M[lo:hi, lo:hi]),
+            sp.csr_matrix(line.C[lo:hi, lo:hi]),
+        )
+        pred["predictor_realtime_bound"] = round(dt * 1e3 / pred["predictor_ms"], 2)
+        out["compiled"] |= pred
     print(json.dumps(out))
     return 0
 
