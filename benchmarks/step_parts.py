@@ -7,7 +7,9 @@ in ``time.perf_counter`` accumulators, then prints each one's time per step [ms]
 holds the others of the step; ``record`` is outside it) and the window moves' parts [s in all].
 Wrapping adds ≈ 1 µs per call, so the parts are upper bounds; compare within one run. A first
 call in a process includes loading compiled kernels from numba's cache (≈ 0.3 s each): use
-several seconds of simulated time.
+several seconds of simulated time. The steps run one by one from Python here (the compiled
+loop of :mod:`ocl_sim.solve.compiled_loop` is turned off: it makes the same calls without the
+Python between them, and cannot be timed from outside): ``bench_solver`` gives the loop's time.
 """
 
 from __future__ import annotations
@@ -24,11 +26,12 @@ import bench_solver  # noqa: E402
 from ocl_sim.solve import (  # noqa: E402
     active_set,
     banded,
-    dynamic,
+    compiled_loop,
     kernels,
     recording,
     step_state,
     stepper,
+    time_loop,
     window,
 )
 
@@ -74,16 +77,19 @@ MOVES = [
 
 
 def main(argv: list[str]) -> int:
+    # the steps one by one from Python, so that their parts can be timed: the compiled loop
+    # (ocl_sim.solve.compiled_loop) makes the same calls without the Python around them
+    compiled_loop.CompiledLoop.build = classmethod(lambda *a: None)
     for owner, name, key in STEP + MOVES:
         _wrap(owner, name, key)
-    advance = dynamic.advance
+    advance = time_loop.advance
 
     def timed_advance(*args):
         t = time.perf_counter()
         advance(*args)
         SECONDS["advance (the step without record)"] += time.perf_counter() - t
 
-    dynamic.advance = timed_advance
+    time_loop.advance = timed_advance
     rc = bench_solver.main(argv)
     steps = max(CALLS["record"] - 1, 1)
     print(f"per step over {steps} steps [ms]:")

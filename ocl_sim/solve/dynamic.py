@@ -84,13 +84,10 @@ from ocl_sim.solve.recording import Point, Recorder
 from ocl_sim.solve.settings import DynamicSettings, HHTCoefficients, PantographInput
 from ocl_sim.solve.start import checked_start
 from ocl_sim.solve.step_state import StepConstants, StepState
-from ocl_sim.solve.stepper import advance
+from ocl_sim.solve.time_loop import DIVERGENCE_M, time_loop, window_loop
 from ocl_sim.solve.window import WindowRun
 
 __all__ = ["DIVERGENCE_M", "Simulation", "simulate", "step_times_s"]
-
-#: Head or wire displacement [m] taken as divergence.
-DIVERGENCE_M = 5.0
 
 
 @dataclass
@@ -162,71 +159,6 @@ def _factorise(A) -> BandedCholesky:
         raise SolverError(
             "the effective matrix is not positive definite; check the damping and the time step"
         ) from exc
-
-
-def _checkpoint(s: StepState, t_s: float, done: float, progress) -> None:
-    """Stop on divergence (a NaN or a displacement over :data:`DIVERGENCE_M`); report."""
-    if not (np.isfinite(s.u[::97]).all() and np.all(np.abs(s.z) < DIVERGENCE_M)):
-        raise SolverError(
-            f"the solution diverged at t = {t_s:.3f} s (a NaN or a displacement over "
-            f"{DIVERGENCE_M} m); reduce solver.time_step_s or the contact stiffness, "
-            "or check the pantograph data"
-        )
-    if progress is not None:
-        progress(done)
-
-
-def _time_loop(
-    c: StepConstants,
-    s: StepState,
-    rec: Recorder,
-    t: NDArray[np.float64],
-    progress: Callable[[float], None] | None,
-    monitor: Callable[..., None] | None,
-) -> None:
-    n_steps = t.size - 1
-    report_every = max(1, n_steps // 100)
-    for i in range(1, n_steps + 1):
-        advance(c, s, i)
-        rec.record(i, s.u_full, s.F, s.z, s.slack.size)
-        if monitor is not None:
-            monitor(i, s.u, s.v, s.z, s.zv, s.F, s.prev_dofs, c.w * s.prev_coef)
-        if i % report_every == 0:
-            _checkpoint(s, t[i], i / n_steps, progress)
-
-
-def _window_loop(
-    run: WindowRun,
-    s: StepState,
-    u_rec: NDArray[np.float64],
-    rec: Recorder,
-    t: NDArray[np.float64],
-    xs: NDArray[np.float64],
-    progress: Callable[[float], None] | None,
-) -> StepState:
-    """The time loop on the moving window (:mod:`ocl_sim.solve.window`); ``u_rec`` the whole
-    line's displacement the recorder reads (the window's part updated each step, the DOFs the
-    window has left at rest)."""
-    n_steps = t.size - 1
-    report_every = max(1, n_steps // 100)
-    lead, rear = xs.max(axis=1).tolist(), xs.min(axis=1).tolist()
-    lo = run.window.lo
-    rec.section.moving_part(lo, run.window.hi)
-    for i in range(1, n_steps + 1):
-        win = run.window
-        if lead[i] > win.front_m:
-            s = run.move(s, rear[i - 1], lead[i - 1])
-            win = run.window
-            u_rec[lo : win.lo] = 0.0
-            lo = win.lo
-            rec.section.moving_part(win.lo, win.hi)
-        advance(win.const, s, i)
-        u_rec[win.lo : win.hi] = s.u
-        rec.record(i, u_rec, s.F, s.z, s.slack.size)
-        if i % report_every == 0:
-            _checkpoint(s, t[i], i / n_steps, progress)
-    run.finish()
-    return s
 
 
 def simulate(
@@ -353,7 +285,7 @@ def simulate(
         state = run.start(u, F, active, slack, Fp_start, xs[0].min(), xs[0].max())
         t_loop = _time.perf_counter()
         with threadpool_limits(limits=1, user_api="blas"):
-            _window_loop(run, state, u.copy(), rec, t, xs, progress)
+            window_loop(run, state, u.copy(), rec, t, xs, progress)
         loop_s = _time.perf_counter() - t_loop
         factorise_s, columns, iterations = run.factorise_s, run.columns_computed, run.iterations
         factor, windows = run.window.const.factor, run.moves + 1
@@ -379,7 +311,7 @@ def simulate(
         state = StepState.start(const, u, F, active, slack, Fp_start)
         t_loop = _time.perf_counter()
         with threadpool_limits(limits=1, user_api="blas"):
-            _time_loop(const, state, rec, t, progress, monitor)
+            time_loop(const, state, rec, t, progress, monitor)
         loop_s = _time.perf_counter() - t_loop
         columns, iterations, windows = aset.cache.computed, aset.iterations, 1
     return Simulation(

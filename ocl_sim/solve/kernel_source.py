@@ -21,7 +21,110 @@ in scipy's CSR order of ``[M C]`` (the same sum to the bit).
 
 from __future__ import annotations
 
-__all__ = ["source"]
+import hashlib
+import importlib.util
+from pathlib import Path
+
+__all__ = ["DEPENDENCIES", "source"]
+
+#: The modules whose compiled functions the fast steps' loop (``steps``, product kernels only)
+#: calls: a hash of their source is written into the generated module, so that numba's cache
+#: of the loop (which does not follow calls into other modules) is renewed when one changes.
+DEPENDENCIES = (
+    "ocl_sim.solve.compiled_rest",
+    "ocl_sim.solve.compiled_active_set",
+    "ocl_sim.solve.compiled_column",
+    "ocl_sim.solve.compiled_step",
+    "ocl_sim.solve.compiled_record",
+)
+
+# The fast steps [i0, i1) in one call (ocl_sim.solve.compiled_loop): per step the predictor by
+# one/two above, the rest of the step (compiled_rest.rest_of_step) and the recording
+# (compiled_record.record_step), the same calls in the same order as stepper.advance and
+# Recorder.record from Python. It returns at the first step the window must move for
+# (lead[i] > front), whose small system needs Python (NEED_COLUMNS, the sets of the step before
+# restored) or fails, or at i1: (step reached, status, iterations, n_out, clock).
+_LOOP = """
+from ocl_sim.solve.compiled_record import record_step
+from ocl_sim.solve.compiled_rest import rest_of_step
+
+# the compiled modules it calls: {hash}
+
+
+@numba.njit(nogil=True, cache=True)
+def steps(i0, i1, kern, prod, b0, b1, ground, u_rest, lead, front, state, sets, extra_all,
+          consts, line_consts, store, clock, outs, F_keep, u_rec, lo_rec, live_first, live,
+          rec):
+    mode, p0, p1, a1, h, m, n = kern
+    R0, H0, f0, C0, D0, g0, v0, y0 = p0
+    R1, H1, f1, C1, D1, g1, v1, y1 = p1
+    cols, dM, dC = prod
+    z, zv, za, pM, pC, v, Fp_out = state
+    act, slk, act_keep, slk_keep = sets
+    F, dz, out_dofs, out_coef = outs
+    r0, r1, r2, r3, r4 = rec
+    no_extra = np.zeros(0)
+    iters = 0
+    n_out = 0
+    for i in range(i0, i1):
+        if lead.size and lead[i] > front:
+            return i, 0, iters, n_out, clock
+        clock += 1
+        ue = b0 if i % 2 == 0 else b1
+        ue[ground] = 0.0
+        out = ue[:n]
+        if mode == 0:
+            one(R0, H0, f0, C0, D0, g0, v0, y0, cols, dM, dC, pM, pC, 0, out, 0, 0, n)
+        elif mode == 1:
+            two(R0, H0, f0, C0, D0, g0, v0, y0, 0, 0, 0, h, R1, H1, f1, C1, D1, g1, v1, y1,
+                a1, m, h, n - h, cols, dM, dC, pM, pC, out)
+        else:
+            one(R0, H0, f0, C0, D0, g0, v0, y0, cols, dM, dC, pM, pC, 0, out, 0, 0, h)
+            one(R1, H1, f1, C1, D1, g1, v1, y1, cols, dM, dC, pM, pC, a1, out, m, h, n - h)
+        for r in range(u_rest.size):
+            ue[r] += u_rest[r]
+        act_keep[:] = act
+        slk_keep[:] = slk
+        F[:] = 0.0
+        dz[:] = 0.0
+        out_dofs[:] = 0
+        out_coef[:] = 0.0
+        extra = extra_all[i] if extra_all.shape[0] > 0 else no_extra
+        status, it, n_out, Fp, z_new, za_new = rest_of_step(
+            i, ue, z, zv, za, pM, pC, v, act, slk, extra, consts, line_consts, store, clock,
+            F, dz, out_dofs, out_coef,
+        )
+        iters += it
+        if status != 0:
+            act[:] = act_keep
+            slk[:] = slk_keep
+            return i, status, iters, n_out, clock
+        z[:] = z_new
+        za[:] = za_new
+        Fp_out[:] = Fp
+        F_keep[:] = F
+        n_slack = 0
+        for d in range(slk.size):
+            if slk[d]:
+                n_slack += 1
+        lv = live_first if i == i0 else live
+        if u_rec.size:
+            for r in range(n):
+                u_rec[lo_rec + r] = ue[r]
+            record_step(i, u_rec, F, z, n_slack, lv, r0, r1, r2, r3, r4)
+        else:
+            record_step(i, ue, F, z, n_slack, lv, r0, r1, r2, r3, r4)
+    return i1, 0, iters, n_out, clock
+"""
+
+
+def _dependencies_hash() -> str:
+    """SHA-1 of the source of :data:`DEPENDENCIES` (their files as installed)."""
+    h = hashlib.sha1()
+    for name in DEPENDENCIES:
+        spec = importlib.util.find_spec(name)
+        h.update(Path(spec.origin).read_bytes())
+    return h.hexdigest()
 
 
 def _far(row: str, level: int, shared: bool = False) -> str:
@@ -98,6 +201,7 @@ def source(kd: int, lo: int, k: int) -> str:
     return f'''"""Substitution kernels: half-bandwidth {kd}, lower level {lo}, product rows {k}
 (generated: ocl_sim.solve.kernel_source)."""
 import numba
+import numpy as np
 
 KD = {kd}
 
@@ -131,4 +235,4 @@ def two({two_args}):
             one({call0})
         else:
             one({call1})
-'''
+''' + (_LOOP.replace("{hash}", _dependencies_hash()) if k else "")

@@ -21,6 +21,7 @@ from ocl_sim.errors import SolverError
 from ocl_sim.model.model import Model
 from ocl_sim.results.timeseries import TimeSeries
 from ocl_sim.solve import kernels
+from ocl_sim.solve.compiled_record import record_step
 from ocl_sim.solve.compiled_step import envelope, put_differences
 from ocl_sim.solve.contact import ContactTrack, contact_wires
 from ocl_sim.solve.history import WindowedRows, history_windows
@@ -116,6 +117,7 @@ class SectionRecord:
         self.w_max = np.full(self.node_idx.size, -np.inf)
         self.step_min = np.zeros(self.node_idx.size, dtype=np.intp)
         self._live: NDArray[np.intp] | None = None  # None: every node each step
+        self._all = np.arange(self.node_idx.size, dtype=np.intp)
         self._whole_next = True
         self._compiled = kernels.available()
 
@@ -126,6 +128,34 @@ class SectionRecord:
         value until it moves again: the same envelope as updating every node each step)."""
         self._live = np.flatnonzero((self.node_idx >= lo) & (self.node_idx < hi))
         self._whole_next = True
+
+    def live_nodes(self) -> NDArray[np.intp]:
+        """The nodes whose envelope this step updates (every node at the first step and after
+        a window's move, else the moving part; :meth:`moving_part`), for the compiled record."""
+        whole = self._whole_next or self._live is None
+        self._whole_next = False
+        return self._all if whole else self._live
+
+    def live_sets(self) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+        """The nodes whose envelope the next step updates and those of the steps after it (the
+        compiled loop, :mod:`ocl_sim.solve.compiled_loop`; :meth:`live_used` once a step is
+        taken)."""
+        rest = self._all if self._live is None else self._live
+        return (self._all if self._whole_next else rest), rest
+
+    def live_used(self) -> None:
+        """A step of the compiled loop has updated the envelope (:meth:`live_sets`)."""
+        self._whole_next = False
+
+    def packed(self) -> tuple[tuple, tuple]:
+        """The droppers' windowed histories and the envelope's arrays, for
+        :func:`~ocl_sim.solve.compiled_record.record_step`."""
+        el = self.elongation
+        droppers = (
+            el.data, el.first_step, el.order, el.first_sorted, el.end_sorted, self.d_up,
+            self.d_low,
+        )  # fmt: skip
+        return droppers, (self.node_idx, self.w_min, self.w_max, self.step_min)
 
     def _envelope(self, i: int, ue: NDArray) -> None:
         live = None if self._whole_next else self._live
@@ -208,9 +238,27 @@ class Recorder:
         self.n_slack = np.zeros(n_steps + 1, dtype=np.intp)
         self._ground_idx = np.full(self.sup_idx.size, line.ground, dtype=np.intp)  # ue = 0 there
         self._compiled = kernels.available()
+        # one compiled call per step (supports on nodes, as every support is one)
+        #: the arrays of :func:`~ocl_sim.solve.compiled_record.record_step` (None: from numpy)
+        self.packed: tuple | None = None
+        if self._compiled and (self.sup_nodal or not self.sup_dofs.size):
+            sup = self.sup
+            droppers, env = self.section.packed()
+            self.packed = (
+                (self.F, self.z, self.wire, self.n_slack, track.static_height_m, track.dofs,
+                 track.shape),
+                (sup.data, sup.first_step, sup.order, sup.first_sorted, sup.end_sorted,
+                 self.sup_idx, self._ground_idx),
+                (self.prb, self.prb_dofs, self.prb_N),
+                droppers,
+                env,
+            )  # fmt: skip
 
     def record(self, i: int, ue: NDArray, F_pairs: NDArray, z_now: NDArray, n_slack: int) -> None:
         """Step ``i``: line displacement ``ue`` (solver numbering, with the ground entry)."""
+        if self.packed is not None:
+            record_step(i, ue, F_pairs, z_now, n_slack, self.section.live_nodes(), *self.packed)
+            return
         track = self.track
         self.F[i] = F_pairs
         self.z[i] = z_now

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from builders import simple_line, two_mass_passage
 
-from ocl_sim.solve import stepper
+from ocl_sim.solve import compiled_loop, stepper
 from ocl_sim.solve.equilibrium import solve_equilibrium
 from ocl_sim.solve.settings import DynamicSettings
 
@@ -28,6 +28,9 @@ def _passage(equilibrium, monkeypatch, compiled: bool):
         return original(c, s, i, ue) if compiled else False
 
     monkeypatch.setattr(stepper, "_compiled_rest", rest)
+    # the steps one by one from Python (the compiled loop makes the same calls, without them:
+    # tests/unit/solve/test_compiled_loop.py)
+    monkeypatch.setattr(compiled_loop.CompiledLoop, "build", classmethod(lambda *a: None))
     sim = two_mass_passage(equilibrium, SETTINGS)
     return sim.series, calls
 

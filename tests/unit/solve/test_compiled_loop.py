@@ -1,0 +1,115 @@
+"""The fast steps in compiled chunks (ocl_sim.solve.compiled_loop) against the same steps one
+by one from Python: the same calls in the same order, so the same numbers to the bit — on the
+whole line, on a moving window, and where some steps need Python (columns wider than the
+column cache's slots)."""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+
+import numpy as np
+import pytest
+from builders import simple_line, two_mass_passage
+
+from ocl_sim.solve import compiled_loop, dynamic, kernels, time_loop, window
+from ocl_sim.solve.banded import BandedCholesky, ColumnCache
+from ocl_sim.solve.equilibrium import solve_equilibrium
+from ocl_sim.solve.settings import DynamicSettings, WindowSettings
+
+SETTINGS = DynamicSettings(1e-3, 1e6, 0.0125, 1e-4)
+WINDOW = dataclasses.replace(
+    SETTINGS,
+    method="window",
+    window=WindowSettings(ahead_m=60.0, behind_m=40.0, sponge_m=60.0, chunk_m=10.0),
+)
+
+
+@pytest.fixture(scope="module")
+def equilibrium():
+    return solve_equilibrium(simple_line(n_spans=9, h=0.25))
+
+
+def _passage(equilibrium, monkeypatch, settings, compiled: bool, duration_s: float = 0.4):
+    """The passage and how many steps ran from Python and in compiled chunks."""
+    counts = {"python": 0, "chunks": 0}
+    advance, run = time_loop.advance, compiled_loop.CompiledLoop.run
+
+    def python_step(*args):
+        counts["python"] += 1
+        return advance(*args)
+
+    def chunk(self, *args, **kwargs):
+        counts["chunks"] += 1
+        return run(self, *args, **kwargs)
+
+    monkeypatch.setattr(time_loop, "advance", python_step)
+    monkeypatch.setattr(compiled_loop.CompiledLoop, "run", chunk)
+    if not compiled:
+        monkeypatch.setattr(compiled_loop.CompiledLoop, "build", classmethod(lambda *a: None))
+    sim = two_mass_passage(equilibrium, settings, duration_s)
+    monkeypatch.undo()
+    return sim.series, counts
+
+
+def _assert_same(a, b) -> None:
+    for f in dataclasses.fields(a):
+        x, y = getattr(a, f.name), getattr(b, f.name)
+        if isinstance(x, np.ndarray):
+            np.testing.assert_array_equal(x, y, err_msg=f.name)
+        elif isinstance(x, tuple) and x and isinstance(x[0], np.ndarray):
+            for xi, yi in zip(x, y, strict=True):
+                np.testing.assert_array_equal(xi, yi, err_msg=f.name)
+
+
+@pytest.mark.parametrize("settings", [SETTINGS, WINDOW], ids=["direct", "window"])
+@pytest.mark.parametrize("kernel", ["two threads", "halves on one", "whole"])
+def test_compiled_chunks_are_the_python_steps_to_the_bit(
+    equilibrium, monkeypatch, settings, kernel
+):
+    """The predictor's three modes: the two halves on two threads, one after the other (the
+    launch lock held elsewhere), the whole factor on one chain (no split)."""
+
+    def passage(compiled: bool):
+        if kernel == "whole":
+            monkeypatch.setattr(BandedCholesky, "split_margin", lambda self: None)
+        if kernel != "halves on one":
+            return _passage(equilibrium, monkeypatch, settings, compiled)
+        with kernels._launch:
+            return _passage(equilibrium, monkeypatch, settings, compiled)
+
+    fast, counts = passage(True)
+    plain, plain_counts = passage(False)
+    assert counts["python"] == 0 and counts["chunks"] >= 100  # every step compiled
+    assert plain_counts["python"] == plain.time_s.size - 1 and plain_counts["chunks"] == 0
+    assert (plain.contact_force_N[0] > 0).mean() > 0.9  # a passage in contact
+    _assert_same(fast, plain)
+
+
+def test_window_moves_between_chunks(equilibrium, monkeypatch):
+    moves = []
+    move = window.WindowRun.move
+
+    def counted(self, *args):
+        moves.append(1)
+        return move(self, *args)
+
+    monkeypatch.setattr(window.WindowRun, "move", counted)
+    _passage(equilibrium, monkeypatch, WINDOW, compiled=True)
+    assert len(moves) >= 2  # 24 m travelled, 10-m chunks
+
+
+def test_steps_that_need_python_run_from_python(equilibrium, monkeypatch):
+    """Slots narrower than the columns: the small system hands its step back (NEED_COLUMNS),
+    the chunk stops before it, the step runs from Python, the next chunk goes on."""
+    narrow = functools.partial(ColumnCache, half_width=4)
+
+    def passage(compiled: bool):
+        monkeypatch.setattr(dynamic, "ColumnCache", narrow)
+        return _passage(equilibrium, monkeypatch, SETTINGS, compiled, duration_s=0.2)
+
+    fast, counts = passage(True)
+    plain, _ = passage(False)
+    n_steps = plain.time_s.size - 1
+    assert 0 < counts["python"] < n_steps and counts["chunks"] > counts["python"]
+    _assert_same(fast, plain)
