@@ -22,7 +22,6 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from ocl_sim.solve import kernels
 from ocl_sim.solve.recording import Recorder
 from ocl_sim.solve.step_state import StepConstants, StepState
 
@@ -45,7 +44,7 @@ class CompiledLoop:
     def __init__(self, c: StepConstants, rec: Recorder) -> None:
         cs, prod = c.compiled, c.product
         self.c, self.rec, self.cs = c, rec, cs
-        self.mod = kernels._kernels(cs.kd, cs.lo, prod.k)
+        self.mod = cs.product_module(prod.k)
         n = c.n
         if cs.parts is None:
             args = cs.whole.args
@@ -97,7 +96,7 @@ class CompiledLoop:
         first, rest = self.rec.section.live_sets()
         mode, acquired = 0, False
         if self.split:
-            acquired = cs._parallel()
+            acquired = cs.launch()
             mode = 1 if acquired else 2
         try:
             i, status, iters, n_out, clock = self.mod.steps(
@@ -111,7 +110,7 @@ class CompiledLoop:
             )  # fmt: skip
         finally:
             if acquired:
-                kernels._launch.release()
+                cs.release()
         c.aset.iterations += iters
         c.cache.clock = clock
         if i > i0:

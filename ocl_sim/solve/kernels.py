@@ -209,6 +209,21 @@ class CompiledSubstitution:
         the same arithmetic, so the results do not depend on the threads)."""
         return self.threads >= 2 and _launch.acquire(blocking=False)
 
+    def launch(self) -> bool:
+        """Take the two-thread launch for a run of calls (:mod:`ocl_sim.solve.compiled_loop`):
+        True where this thread may run the halves on two threads until :meth:`release`."""
+        return self._parallel()
+
+    @staticmethod
+    def release() -> None:
+        """Give back the launch taken by :meth:`launch`."""
+        _launch.release()
+
+    def product_module(self, k: int) -> ModuleType:
+        """The generated kernels of this factor for product rows of ``k`` entries (their loop
+        ``steps`` runs the fast steps, :mod:`ocl_sim.solve.compiled_loop`)."""
+        return _kernels(self.kd, self.lo, k)
+
     def _two(self, b: FloatArray) -> None:
         kd, n, h, m = self.kd, self.n, self.half, self.margin
         p0, p1 = self.parts

@@ -147,7 +147,7 @@ class SectionRecord:
         """A step of the compiled loop has updated the envelope (:meth:`live_sets`)."""
         self._whole_next = False
 
-    def packed(self) -> tuple[tuple, tuple]:
+    def compiled_arrays(self) -> tuple[tuple, tuple]:
         """The droppers' windowed histories and the envelope's arrays, for
         :func:`~ocl_sim.solve.compiled_record.record_step`."""
         el = self.elongation
@@ -243,7 +243,7 @@ class Recorder:
         self.packed: tuple | None = None
         if self._compiled and (self.sup_nodal or not self.sup_dofs.size):
             sup = self.sup
-            droppers, env = self.section.packed()
+            droppers, env = self.section.compiled_arrays()
             self.packed = (
                 (self.F, self.z, self.wire, self.n_slack, track.static_height_m, track.dofs,
                  track.shape),
