@@ -43,7 +43,8 @@ DEPENDENCIES = (
 # (compiled_record.record_step), the same calls in the same order as stepper.advance and
 # Recorder.record from Python. It returns at the first step the window must move for
 # (lead[i] > front), whose small system needs Python (NEED_COLUMNS, the sets of the step before
-# restored) or fails, or at i1: (step reached, status, iterations, n_out, clock).
+# restored, its iterations not counted and the clock as before it: Python takes the step
+# again) or fails, or at i1: (step reached, status, iterations, n_out, clock).
 _LOOP = """
 from ocl_sim.solve.compiled_record import record_step
 from ocl_sim.solve.compiled_rest import rest_of_step
@@ -94,11 +95,11 @@ def steps(i0, i1, kern, prod, b0, b1, ground, u_rest, lead, front, state, sets, 
             i, ue, z, zv, za, pM, pC, v, act, slk, extra, consts, line_consts, store, clock,
             F, dz, out_dofs, out_coef,
         )
-        iters += it
-        if status != 0:
+        if status != 0:  # the step runs again from Python, which ticks the clock itself
             act[:] = act_keep
             slk[:] = slk_keep
-            return i, status, iters, n_out, clock
+            return i, status, iters, n_out, clock - 1
+        iters += it
         z[:] = z_new
         za[:] = za_new
         Fp_out[:] = Fp

@@ -6,7 +6,6 @@ column cache's slots)."""
 from __future__ import annotations
 
 import dataclasses
-import functools
 
 import numpy as np
 import pytest
@@ -49,6 +48,7 @@ def _passage(equilibrium, monkeypatch, settings, compiled: bool, duration_s: flo
         monkeypatch.setattr(compiled_loop.CompiledLoop, "build", classmethod(lambda *a: None))
     sim = two_mass_passage(equilibrium, settings, duration_s)
     monkeypatch.undo()
+    counts["columns"], counts["iterations"] = sim.columns_computed, sim.active_set_iterations
     return sim.series, counts
 
 
@@ -84,6 +84,10 @@ def test_compiled_chunks_are_the_python_steps_to_the_bit(
     assert plain_counts["python"] == plain.time_s.size - 1 and plain_counts["chunks"] == 0
     assert (plain.contact_force_N[0] > 0).mean() > 0.9  # a passage in contact
     _assert_same(fast, plain)
+    assert (counts["columns"], counts["iterations"]) == (
+        plain_counts["columns"],
+        plain_counts["iterations"],
+    )
 
 
 def test_window_moves_between_chunks(equilibrium, monkeypatch):
@@ -102,14 +106,27 @@ def test_window_moves_between_chunks(equilibrium, monkeypatch):
 def test_steps_that_need_python_run_from_python(equilibrium, monkeypatch):
     """Slots narrower than the columns: the small system hands its step back (NEED_COLUMNS),
     the chunk stops before it, the step runs from Python, the next chunk goes on."""
-    narrow = functools.partial(ColumnCache, half_width=4)
+    caches = []
+
+    def narrow(*args, **kwargs):
+        caches.append(ColumnCache(*args, half_width=4, **kwargs))
+        return caches[-1]
 
     def passage(compiled: bool):
+        caches.clear()
         monkeypatch.setattr(dynamic, "ColumnCache", narrow)
-        return _passage(equilibrium, monkeypatch, SETTINGS, compiled, duration_s=0.2)
+        series, counts = _passage(equilibrium, monkeypatch, SETTINGS, compiled, duration_s=0.2)
+        counts["clock"] = caches[-1].clock  # the column cache's LRU clock: one tick a step
+        return series, counts
 
     fast, counts = passage(True)
-    plain, _ = passage(False)
+    plain, plain_counts = passage(False)
+    assert counts["clock"] == plain_counts["clock"]
     n_steps = plain.time_s.size - 1
     assert 0 < counts["python"] < n_steps and counts["chunks"] > counts["python"]
     _assert_same(fast, plain)
+    # a step handed back is taken once: the same columns computed, the same iterations counted
+    assert (counts["columns"], counts["iterations"]) == (
+        plain_counts["columns"],
+        plain_counts["iterations"],
+    )
