@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numba
 
-from ocl_sim.solve.compiled_step import _put_differences
+from ocl_sim.solve.compiled_step import _envelope, _put_differences
 
 __all__ = ["record_step"]
 
@@ -70,11 +70,4 @@ def record_step(  # pragma: no cover - compiled
     data, first_step, order, first_sorted, end_sorted, ia, ib = droppers
     _put_differences(data, first_step, order, first_sorted, end_sorted, i, ue, ia, ib)
     node_idx, w_min, w_max, step_min = env
-    for t in range(live.size):
-        j = live[t]
-        w = ue[node_idx[j]]
-        if w < w_min[j]:
-            w_min[j] = w
-            step_min[j] = i
-        if w > w_max[j]:
-            w_max[j] = w
+    _envelope(ue, node_idx, live, w_min, w_max, step_min, i)
