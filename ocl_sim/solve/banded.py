@@ -29,7 +29,13 @@ from ocl_sim.solve.compiled_blas import add_columns
 from ocl_sim.solve.compiled_column import FULL, fill_slot
 from ocl_sim.solve.compiled_column import column as compiled_column
 
-__all__ = ["BandedCholesky", "ColumnCache", "ColumnCacheFullError", "WINDOW_TOLERANCE"]
+__all__ = [
+    "BandedCholesky",
+    "ColumnCache",
+    "ColumnCacheFullError",
+    "WINDOW_TOLERANCE",
+    "lower_band",
+]
 
 #: Relative size of the solution at the window edges below which a column is accepted.
 WINDOW_TOLERANCE = 1e-17
@@ -40,6 +46,18 @@ class ColumnCacheFullError(RuntimeError):
 
     def __init__(self, message: str = "column cache too small for the columns of one time step"):
         super().__init__(message)
+
+
+def lower_band(A: sp.spmatrix) -> NDArray[np.float64]:
+    """A symmetric sparse matrix's lower triangle in LAPACK's band storage, ``ab[d, j] =
+    A[j + d, j]``, shape ``(kd + 1, n)`` with ``kd`` the largest ``i − j`` of its stored
+    lower entries (Fortran order)."""
+    coo = sp.coo_matrix(A)
+    lower = coo.row >= coo.col
+    kd = int(np.max(coo.row[lower] - coo.col[lower], initial=0))
+    ab = np.zeros((kd + 1, coo.shape[0]), order="F")
+    np.add.at(ab, (coo.row[lower] - coo.col[lower], coo.col[lower]), coo.data[lower])
+    return ab
 
 
 class BandedCholesky:
@@ -57,12 +75,19 @@ class BandedCholesky:
     """
 
     def __init__(self, A: sp.spmatrix) -> None:
-        coo = sp.coo_matrix(A)
-        n = coo.shape[0]
-        lower = coo.row >= coo.col
-        kd = int(np.max(coo.row[lower] - coo.col[lower], initial=0))
-        ab = np.zeros((kd + 1, n), order="F")
-        np.add.at(ab, (coo.row[lower] - coo.col[lower], coo.col[lower]), coo.data[lower])
+        self._factorise(lower_band(A))
+
+    @classmethod
+    def from_band(cls, ab: NDArray[np.float64]) -> BandedCholesky:
+        """The factor of a matrix given in LAPACK's lower band storage (``ab[d, j] =
+        A[j + d, j]``, shape ``(kd + 1, n)``, Fortran order; kept, not copied): the same
+        factor as from the sparse matrix whose :func:`lower_band` ``ab`` is."""
+        self = cls.__new__(cls)
+        self._factorise(ab)
+        return self
+
+    def _factorise(self, ab: NDArray[np.float64]) -> None:
+        kd, n = ab.shape[0] - 1, ab.shape[1]
         cb, info = lapack.dpbtrf(ab, lower=1)
         if info != 0:
             raise np.linalg.LinAlgError(f"matrix is not positive definite (dpbtrf info={info})")
@@ -182,7 +207,8 @@ class ColumnCache:
         self.capacity = int(capacity)
         self.half_width = min(int(half_width) or 16 * (factor.kd + 1), factor.n)
         self.width = min(2 * self.half_width, factor.n)
-        self.store = np.zeros((self.capacity, self.width))
+        # a slot is read only where its column was written (``lo``, ``hi``): no zeros needed
+        self.store = np.empty((self.capacity, self.width))
         self.lo = np.zeros(self.capacity, dtype=np.intp)
         self.hi = np.zeros(self.capacity, dtype=np.intp)
         self.owner = np.full(self.capacity, -1, dtype=np.intp)

@@ -33,11 +33,12 @@ class Part:
             cb = np.vstack([cb, np.zeros((kd + 1 - cb.shape[0], cb.shape[1]))])
         m = cb.shape[1]
         self.invd = 1.0 / cb[0]
-        R = np.zeros((m, kd))  # R[i, k] = L[i, i − 1 − k]
+        # R[i, k] = L[i, i − 1 − k]; with one level, kd rows of zeros after (below)
+        R = np.zeros((m + kd if lo == kd else m, kd))
         for k in range(kd):
-            R[k + 1 :, k] = cb[k + 1, : m - k - 1]
+            R[k + 1 : m, k] = cb[k + 1, : m - k - 1]
         if lo == kd:  # one level: the backward sweep reads the forward's rows (kernel_source)
-            R = np.vstack([R, np.zeros((kd, kd))])  # L[r + 1 + j, r] = R[r + 1 + j, j]
+            # L[r + 1 + j, r] = R[r + 1 + j, j]
             self.Rlo, self.Rhi, self.fseg = _levels(R, lo)
             self.fseg[:, 1] = m  # the padding rows are not substituted
             self.Clo, self.Chi, self.bseg = self.Rlo, self.Rhi, self.fseg
@@ -108,6 +109,8 @@ def _levels(T: FloatArray, lo: int):
     the narrow level's and the full level's coefficients and the table ``[start, end, level,
     offset]`` of the segments."""
     m, kd = T.shape
+    if lo >= kd:  # one level: every row at the full width, in one segment
+        return np.zeros((0, lo)), T, np.array([[0, m, 1, 0]], dtype=np.int64)
     narrow = _narrow(_band_width(T), lo, kd)
     edges = np.flatnonzero(np.diff(narrow.astype(np.int8))) + 1
     starts, ends = np.r_[0, edges], np.r_[edges, m]
@@ -148,6 +151,7 @@ class RowProduct:
         rows = np.repeat(np.arange(n, dtype=np.int32), count)
         in_m = indices < n
         self.n = n
+        self._reach: int | None = None
         m_rows, m_cols, c_cols = rows[in_m], indices[in_m], indices[~in_m] - n
         count_m = np.bincount(m_rows, minlength=n)
         if np.array_equal(2 * count_m, count) and np.array_equal(m_cols, c_cols):
@@ -171,6 +175,9 @@ class RowProduct:
         self.k = k = int(count.max(initial=1))
         flat = np.arange(rows.size) - np.repeat(np.cumsum(count) - count, count)
         flat += rows * k  # position (row, place in the row) in the (n, k) arrays
+        diagonal = cols == rows
+        self._diagonal_places = np.full(n, -1, dtype=np.intp)  # −1: no diagonal entry
+        self._diagonal_places[rows[diagonal]] = flat[diagonal] - rows[diagonal] * k
         cols_flat = np.repeat(np.arange(n, dtype=np.uint32), k)
         cols_flat[flat] = cols
         self.cols = cols_flat.reshape(n, k)
@@ -185,3 +192,42 @@ class RowProduct:
     def usable(self) -> bool:
         """Whether kernels are generated for rows this long."""
         return self.k <= self.MAX_ENTRIES
+
+    def rows(self, lo: int, hi: int, diagonal_C: FloatArray | None = None) -> RowProduct:
+        """The product of the diagonal block ``[lo, hi)`` of ``M`` and ``C`` (a window of the
+        line, :mod:`ocl_sim.solve.window`), with ``diagonal_C`` added to ``C``'s diagonal there.
+
+        The rows keep their ``k`` places: an entry whose column lies outside the block becomes
+        an exact zero on the row's own column, so that each row's sum adds the block's terms in
+        the same order, and exact zeros between them — the same numbers to the bit as the
+        product of the block's own ``[M C]`` (its entries ``C_ii + diagonal_C_i`` included).
+        """
+        cols = self.cols[lo:hi].copy()
+        dM, dC = self.dM[lo:hi].copy(), self.dC[lo:hi].copy()
+        # only rows within the band's width of the block's ends reach outside it
+        n, reach = hi - lo, self.reach()
+        edge = np.unique(np.r_[np.arange(min(reach, n)), np.arange(max(n - reach, 0), n)])
+        if edge.size:
+            outside = (cols[edge] < lo) | (cols[edge] >= hi)
+            own = np.broadcast_to((edge + lo).astype(np.uint32)[:, None], outside.shape)
+            cols[edge] = np.where(outside, own, cols[edge])
+            dM[edge] = np.where(outside, 0.0, dM[edge])
+            dC[edge] = np.where(outside, 0.0, dC[edge])
+        if diagonal_C is not None:
+            r = np.arange(hi - lo)
+            at = self._diagonal_places[lo:hi]
+            if np.any(at < 0):
+                raise ValueError("a row of the block has no diagonal entry")
+            dC[r, at] = dC[r, at] + diagonal_C
+        cols -= np.uint32(lo)
+        out = RowProduct.__new__(RowProduct)
+        out.n, out.k, out.cols, out.dM, out.dC = hi - lo, self.k, cols, dM, dC
+        out._diagonal_places, out._reach = self._diagonal_places[lo:hi], None
+        return out
+
+    def reach(self) -> int:
+        """The farthest any row's column lies from the row (computed once)."""
+        if self._reach is None:
+            rows = np.arange(self.n, dtype=np.int64)[:, None]
+            self._reach = int(np.abs(self.cols.astype(np.int64) - rows).max(initial=0))
+        return self._reach

@@ -37,10 +37,11 @@ class StepConstants:
     ``pC_v = w d1 − α``; ``fast`` (α = 0: the predictor vectors recur, see :func:`advance`);
     ``with_velocity`` (keep ``v`` current in the fast scheme, for a monitor).
     Line: ``n`` unknowns, ``ground``, the factor of the effective matrix, its ``cache``, the
-    small system ``aset``, ``S = [M C (K)]`` in CSR arrays and ``u_rest`` (response to the
-    rest load of droppers slack at rest, or ``None``); in the fast scheme with the compiled
-    kernels, ``compiled`` (the factor's compiled substitution) and ``product`` (``S`` row by
-    row): the predictor's product and substitution in one call
+    small system ``aset``, ``S = [M C (K)]`` in CSR arrays (its columns ``S_ncol``; the arrays
+    ``None`` where ``product`` stands for it) and ``u_rest`` (response to the rest load of
+    droppers slack at rest, or ``None``); in the fast scheme with the compiled kernels,
+    ``compiled`` (the factor's compiled substitution) and ``product`` (``S`` row by row): the
+    predictor's product and substitution in one call
     (:meth:`~ocl_sim.solve.kernels.CompiledSubstitution.solve_product`), else ``None``; with
     them and without chain elements, ``rest``: the constants of the rest of the step in one
     compiled call (:func:`~ocl_sim.solve.compiled_rest.rest_of_step`), else ``None``.
@@ -72,9 +73,9 @@ class StepConstants:
     cache: ColumnCache
     aset: ActiveSet
     S_ncol: int
-    S_indptr: NDArray[np.int32]
-    S_indices: NDArray[np.int32]
-    S_data: FloatArray
+    S_indptr: NDArray[np.int32] | None
+    S_indices: NDArray[np.int32] | None
+    S_data: FloatArray | None
     u_rest: FloatArray | None
     pant: PantographStack
     Ap: FloatArray
@@ -109,22 +110,27 @@ class StepConstants:
         H_ref: FloatArray,
         with_velocity: bool,
         head_extra: FloatArray | None = None,
+        product: RowProduct | None = None,
     ) -> StepConstants:
         """The constants of a run; ``H_ref`` the absolute head heights at the static start,
-        ``head_extra`` the extra head forces per instant (or None)."""
+        ``head_extra`` the extra head forces per instant (or None); ``product``: ``[M C]``
+        of ``line`` row by row where the caller has it (the window's moves,
+        :mod:`ocl_sim.solve.window_blocks`), used where the compiled kernels take it."""
         w, alpha = coef.w, coef.alpha
         n = line.n
-        S = sp.hstack([line.M, line.C] + ([line.K] if alpha != 0.0 else [])).tocsr()
-        S.sum_duplicates()
+        compiled = factor.compiled() if alpha == 0.0 else None
+        S = None
+        if compiled is None or product is None or not product.usable:
+            product = None
+            S = sp.hstack([line.M, line.C] + ([line.K] if alpha != 0.0 else [])).tocsr()
+            S.sum_duplicates()
         Ap = coef.effective(pant.M, pant.C, pant.K)
         Ap_inv = np.linalg.inv(Ap)
         n_p = int(pant.heads.size)
         head_loads = np.zeros((pant.n, n_p))
         head_loads[pant.heads, np.arange(n_p)] = -w
         pair_pant = track.pair_pantograph
-        compiled = factor.compiled() if alpha == 0.0 else None
-        product = None
-        if compiled is not None:
+        if compiled is not None and product is None:
             product = RowProduct(S.indptr, S.indices, S.data, n)
             if not product.usable:
                 compiled = product = None
@@ -159,10 +165,10 @@ class StepConstants:
             factor=factor,
             cache=aset.cache,
             aset=aset,
-            S_ncol=S.shape[1],
-            S_indptr=S.indptr,
-            S_indices=S.indices,
-            S_data=S.data,
+            S_ncol=(3 if alpha != 0.0 else 2) * n,
+            S_indptr=None if S is None else S.indptr,
+            S_indices=None if S is None else S.indices,
+            S_data=None if S is None else S.data,
             u_rest=u_rest,
             pant=pant,
             Ap=Ap,

@@ -58,6 +58,7 @@ from ocl_sim.solve.line_system import (
 )
 from ocl_sim.solve.settings import HHTCoefficients, WindowSettings
 from ocl_sim.solve.step_state import StepConstants, StepState
+from ocl_sim.solve.window_blocks import LineBlocks
 
 __all__ = ["Window", "WindowRun", "sponge_damping_per_s", "window_range"]
 
@@ -184,25 +185,30 @@ class WindowRun:
         self.with_velocity, self.head_extra, self.ws = with_velocity, head_extra, ws
         self.x_dof_m = chainage_of_dofs(line.model)[line.perm]
         self.mass_diag = line.M.diagonal()
+        self.blocks = LineBlocks.build(coef, line)  # the windows' bands and products cut from it
         self.factorise_s = 0.0
         self.columns_computed = 0
         self.iterations = 0
         self.moves = 0
         self.window: Window | None = None
 
-    def _line(self, lo: int, hi: int, ends_m: tuple[float | None, float | None]) -> LineSystem:
-        """The window's line system: sub-matrices, the absorbing zone in ``C``, dropper ends."""
+    def _line(
+        self, lo: int, hi: int, ends_m: tuple[float | None, float | None]
+    ) -> tuple[LineSystem, FloatArray]:
+        """The window's line system (sub-matrices, the absorbing zone in ``C``, dropper ends)
+        and the absorbing zones' damping ``σ m`` on its DOFs."""
         line, ws = self.line, self.ws
         n = hi - lo
         sigma = sponge_damping_per_s(
             self.x_dof_m[lo:hi], ends_m, ws.sponge_m, ws.sponge_damping_per_s
         )
+        zone = sigma * self.mass_diag[lo:hi]
         C = _submatrix(line.C, lo, hi)
         if np.any(sigma):
-            C = sp.csr_matrix(C + sp.diags(sigma * self.mass_diag[lo:hi]))
+            C = sp.csr_matrix(C + sp.diags(zone))
         index = line.index
         local = np.where((index >= lo) & (index < hi), index - lo, n)
-        return LineSystem(
+        wline = LineSystem(
             model=line.model,
             perm=line.perm[lo:hi],
             index=local,
@@ -212,6 +218,7 @@ class WindowRun:
             dropper_upper=local[line.model.droppers.upper_dof],
             dropper_lower=local[line.model.droppers.lower_dof],
         )
+        return wline, zone
 
     def _track(self, lo: int, hi: int) -> ContactTrack:
         dofs = _to_local(self.track.dofs, lo, hi, self.line.ground)
@@ -221,9 +228,13 @@ class WindowRun:
         """The window for contact points between ``rear_m`` and ``front_m`` (and its step
         constants)."""
         lo, hi, ends = window_range(self.x_dof_m, rear_m, front_m, self.ws)
-        wline = self._line(lo, hi, ends)
+        wline, zone = self._line(lo, hi, ends)
+        blocks = self.blocks
         t0 = _time.perf_counter()
-        factor = BandedCholesky(self.coef.effective(wline.M, wline.C, wline.K))
+        if blocks is not None:  # cut from the line's: the same factor to the bit
+            factor = BandedCholesky.from_band(blocks.window_band(lo, hi, zone))
+        else:
+            factor = BandedCholesky(self.coef.effective(wline.M, wline.C, wline.K))
         self.factorise_s += _time.perf_counter() - t0
         # the droppers with an end in the window: those wholly outside are at rest
         ground = wline.ground
@@ -243,6 +254,7 @@ class WindowRun:
             self.H0,
             with_velocity=self.with_velocity,
             head_extra=self.head_extra,
+            product=None if blocks is None else blocks.window_product(lo, hi, zone),
         )
         return Window(lo, hi, front_m + self.ws.chunk_m, drops, const)
 

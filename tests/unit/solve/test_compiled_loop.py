@@ -130,3 +130,21 @@ def test_steps_that_need_python_run_from_python(equilibrium, monkeypatch):
         plain_counts["columns"],
         plain_counts["iterations"],
     )
+
+
+def test_windows_cut_from_the_line_are_the_windows_own_systems_to_the_bit(equilibrium, monkeypatch):
+    """The window's moves cut its band and row product from the line's
+    (:mod:`ocl_sim.solve.window_blocks`): the same passage as from each window's own
+    sub-matrices (the blocks off), with its absorbing zones."""
+    cut, cut_counts = _passage(equilibrium, monkeypatch, WINDOW, True)
+    built = window.WindowRun.__init__
+
+    def own_systems(self, *args, **kwargs):
+        built(self, *args, **kwargs)
+        self.blocks = None
+
+    monkeypatch.setattr(window.WindowRun, "__init__", own_systems)
+    own, own_counts = _passage(equilibrium, monkeypatch, WINDOW, True)
+    assert cut_counts["chunks"] > 1  # the window moved
+    _assert_same(cut, own)
+    assert cut_counts == own_counts
