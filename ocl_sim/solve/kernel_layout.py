@@ -22,10 +22,16 @@ class Part:
     The rows are cut into segments (:mod:`ocl_sim.solve.kernel_source`): runs of at least
     :data:`MIN_SEGMENT_ROWS` rows whose band in the factor is at most ``lo`` wide (level 0),
     the others at ``kd`` (level 1); separately for the forward sweep (the row's band) and the
-    backward one (the column's). Each level's coefficients are stored row after row:
-    ``Rlo/Rhi[q, k] = L[i, i − 1 − k]``, ``Clo/Chi[q, k] = L[r + 1 + k, r]``; with one level
-    (``lo = kd``) the backward sweep reads the forward's rows instead (``Chi`` is ``Rhi``, padded
-    with ``kd`` zero rows: ``L[r + 1 + k, r] = Rhi[r + 1 + k, k]``), one copy of the factor.
+    backward one (the column's). Each level's coefficients are stored row after row, each over
+    the diagonal of its row of ``L``: ``Rlo/Rhi[q, k] = L[i, i − 1 − k] / L_ii``,
+    ``Clo/Chi[q, k] = L[r + 1 + k, r] / L_{r+1+k, r+1+k}``; with one level (``lo = kd``) the
+    backward sweep reads the forward's rows instead (``Chi`` is ``Rhi``, padded with ``kd`` zero
+    rows: ``Chi[r, k] = Rhi[r + 1 + k, k]``), one copy of the factor.
+
+    So scaled, a row of ``L y = b`` is ``y_i = b_i / L_ii − Σ_k Rhi[i, k] y_{i−1−k}`` and one of
+    ``Lᵀ x = y``, in ``x̃_r = L_rr x_r``, ``x̃_r = y_r − Σ_k Chi[r, k] x̃_{r+1+k}``: the chain
+    from one row to the next is one multiply and one subtraction (:mod:`kernel_source`), and
+    ``x = x̃ / L_rr`` is taken on the way out.
     """
 
     def __init__(self, cb: FloatArray, kd: int, lo: int) -> None:
@@ -37,13 +43,17 @@ class Part:
         R = np.zeros((m + kd if lo == kd else m, kd))
         for k in range(kd):
             R[k + 1 : m, k] = cb[k + 1, : m - k - 1]
+        R[:m] *= self.invd[:, None]  # each row over its diagonal (see the class)
         if lo == kd:  # one level: the backward sweep reads the forward's rows (kernel_source)
             # L[r + 1 + j, r] = R[r + 1 + j, j]
             self.Rlo, self.Rhi, self.fseg = _levels(R, lo)
             self.fseg[:, 1] = m  # the padding rows are not substituted
             self.Clo, self.Chi, self.bseg = self.Rlo, self.Rhi, self.fseg
         else:
-            C = np.ascontiguousarray(cb[1:].T)  # C[r, k] = L[r + 1 + k, r]
+            # C[r, k] = L[r + 1 + k, r] / L[r + 1 + k, r + 1 + k]
+            C = np.ascontiguousarray(cb[1:].T)
+            for k in range(kd):
+                C[: m - k - 1, k] *= self.invd[k + 1 :]
             self.Rlo, self.Rhi, self.fseg = _levels(R, lo)
             self.Clo, self.Chi, self.bseg = _levels(C, lo)
         self.y = np.zeros(m + 2 * kd)  # kd zeros before and after the unknowns

@@ -9,14 +9,21 @@ of ``kd`` would add beyond a row's band are exact zeros, and the remaining ones 
 same order, so both give the same numbers to the bit; the narrower kernel reads and multiplies
 fewer of them.
 
-Row ``i`` of ``L y = b`` is ``y_i = (b_i − Σ_{k ≥ 2} L_{i,i−k} y_{i−k} − L_{i,i−1} y_{i−1}) / L_ii``
-with the reciprocal of the diagonal kept and the newest unknown's term added last (the chain of
-dependent operations from row to row is one multiply-add and one multiply; the last unknowns are
-kept in scalar variables, i.e. registers, so the chain does not wait on a store and a reload of
-the row just written — ≈ 25 % faster, the same operations in the same order), and row ``r`` of
-``Lᵀ x = y`` the same with the column of ``L`` below ``r``. With a product, each row's ``b_i`` is
-``Σ_j M_ij pM_j + Σ_j C_ij pC_j`` over the row of :class:`~ocl_sim.solve.kernel_layout.RowProduct`,
-in scipy's CSR order of ``[M C]`` (the same sum to the bit).
+Row ``i`` of ``L y = b`` is ``y_i = b_i / L_ii − Σ_{k ≥ 2} R_{i,k} y_{i−k} − R_{i,1} y_{i−1}``
+with ``R_{i,k} = L_{i,i−k} / L_ii`` (each row of the factor over its diagonal,
+:class:`~ocl_sim.solve.kernel_layout.Part`) and the newest unknown's term subtracted last: the
+chain of dependent operations from row to row is one multiply and one subtraction (it was a
+multiply-add and a multiply with the diagonal's reciprocal applied last: the forward sweep
+≈ 15 %, the backward ≈ 25 % faster, docs/benchmarks.md). The last unknowns are kept in scalar
+variables, i.e. registers, so the chain does not wait on a store and a reload of the row just
+written. Row ``r`` of ``Lᵀ x = y`` is the same in ``x̃_r = L_rr x_r``, with the column of ``L``
+below ``r`` over the diagonals of its rows; ``x = x̃ / L_rr`` on the way out. With a product,
+each row's ``b_i`` is ``Σ_j M_ij pM_j + Σ_j C_ij pC_j`` over the row of
+:class:`~ocl_sim.solve.kernel_layout.RowProduct`, summed as four partial sums (``M``'s and
+``C``'s terms, each in two halves, in ascending column): four short chains of multiply-adds
+instead of one of twelve, which bound the forward sweep. The results agree with scipy's product
+and LAPACK's ``dpbtrs`` to round-off; the threads and the segments do not change them (the
+same operations on every row, whatever the cut).
 """
 
 from __future__ import annotations
@@ -156,11 +163,15 @@ def _sweep_forward(level: int, name: str, k: int) -> str:
     lines += ["for i in range(iv.size):"]
     if k:
         lines.append("    " + "; ".join(f"c{j} = cs[i, {j}]" for j in range(k)))
-        lines.append("    s = 0.0")
-        lines += [f"    s += ms[i, {j}] * pM[c{j}]" for j in range(k)]
-        lines += [f"    s += ns[i, {j}] * pC[c{j}]" for j in range(k)]
+        # four partial sums (M's and C's terms, each in two halves): four short chains
+        half = (k + 1) // 2
+        for name_, arr, vec in (("sm", "ms", "pM"), ("sc", "ns", "pC")):
+            for part_, (a, b) in enumerate(((0, half), (half, k))):
+                terms = " + ".join(f"{arr}[i, {j}] * {vec}[c{j}]" for j in range(a, b))
+                lines.append(f"    {name_}{part_} = {terms or '0.0'}")
+        lines.append("    s = (sm0 + sm1) + (sc0 + sc1)")
     rhs = "s" if k else "z[KD + i]"
-    lines.append(f"    v = ({rhs} - ({far}) - T[i, 0] * x1) * iv[i]")
+    lines.append(f"    v = {rhs} * iv[i] - ({far}) - T[i, 0] * x1")
     lines.append("    z[KD + i] = v")
     lines.append("    " + _shift(level, "v"))
     return "".join(f"            {line}\n" for line in lines)
@@ -178,7 +189,7 @@ def _sweep_backward(level: int, name: str, shared: bool = False) -> str:
         "e = iv.size",
         "; ".join(f"x{j} = z[e + {j - 1}]" for j in range(1, level + 1)),
         "for r in range(e - 1, -1, -1):",
-        f"    v = (z[r] - ({far}) - {newest} * x1) * iv[r]",
+        f"    v = z[r] - ({far}) - {newest} * x1",
         "    z[r] = v",
         "    " + _shift(level, "v"),
     ]
@@ -198,7 +209,12 @@ def source(kd: int, lo: int, k: int) -> str:
     two_args = f"{p0}, {'a0, s0, d0, n0, ' if k else ''}{p1}{', a1, s1, d1, n1' if k else ''}{tail}"
     call0 = p0 + (", cols, dM, dC, pM, pC, a0, out, s0, d0, n0" if k else "")
     call1 = p1 + (", cols, dM, dC, pM, pC, a1, out, s1, d1, n1" if k else "")
-    out_copy = "\n    for r in range(count):\n        out[dst + r] = y[KD + src + r]" if k else ""
+    # the backward sweep leaves x̃ = L_rr x_r (kernel_layout.Part): x = x̃ / L_rr on the way out
+    out_copy = (
+        "\n    for r in range(count):\n        out[dst + r] = y[KD + src + r] * invd[src + r]"
+        if k
+        else "\n    for r in range(invd.size):\n        y[KD + r] *= invd[r]"
+    )
     return f'''"""Substitution kernels: half-bandwidth {kd}, lower level {lo}, product rows {k}
 (generated: ocl_sim.solve.kernel_source)."""
 import numba

@@ -4,9 +4,11 @@ LAPACK's ``dpbtrs`` substitutes a banded Cholesky factor column by column; each 
 the division and the updates of the row before it, ≈ 16 ns per row and sweep on the project's
 2-core VM whatever the half-bandwidth (docs/benchmarks.md, "The floor of a step"). The kernels
 here are row-oriented and unrolled for the factor's half-bandwidth ``kd``: row ``i`` of
-``L y = b`` is ``y_i = (b_i − Σ_{k ≥ 2} L_{i,i−k} y_{i−k} − L_{i,i−1} y_{i−1}) / L_ii`` with the
-reciprocal of the diagonal kept and the term of the newest unknown added last, so the chain of
-dependent operations from row to row is one multiply-add and one multiply (≈ 6 ns per row).
+``L y = b`` is ``y_i = b_i / L_ii − Σ_{k ≥ 2} R_{i,k} y_{i−k} − R_{i,1} y_{i−1}`` with the rows
+of the factor kept over their diagonal (``R_{i,k} = L_{i,i−k} / L_ii``) and the term of the
+newest unknown subtracted last, so the chain of dependent operations from row to row is one
+multiply and one subtraction (the backward sweep likewise, in ``L_rr x_r``;
+:mod:`ocl_sim.solve.kernel_source`).
 Rows whose band is narrower than ``kd`` over long runs (all but the overlaps of a line of
 several tension lengths, where two wires share the band) run a kernel unrolled for the
 narrower width :func:`lower_level`: the terms it leaves out are exact zeros, so the numbers are
@@ -25,9 +27,10 @@ substitutes on one chain (a static stiffness, whose inverse does not decay, is n
 
 **The product in the same pass.** In the fast scheme the right-hand side is ``M p_M + C p_C``
 (:mod:`ocl_sim.solve.stepper`); :meth:`CompiledSubstitution.solve_product` forms each row of
-it inside the forward substitution, from the rows of :class:`RowProduct`, in scipy's CSR order
-(the same sum to the bit): the product is shared by the two threads and the right-hand side is
-never written out and read back.
+it inside the forward substitution, from the rows of :class:`RowProduct` (as four partial
+sums: short chains): the product is shared by the two threads and the right-hand side is never
+written out and read back. The kernels agree with scipy's product and LAPACK's substitution to
+round-off; the threads and the segments change no number.
 
 The kernels' source is generated for each ``kd`` (and row length) and compiled on first
 use; where the cache folder (``$OCL_SIM_CACHE_DIR``, else ``~/.cache/ocl-sim``) is writable,
@@ -251,8 +254,9 @@ class CompiledSubstitution:
     def solve_product(self, product: RowProduct, pM: FloatArray, pC: FloatArray, out: FloatArray):
         """``out = A⁻¹ (M pM + C pC)`` (:class:`RowProduct`): each thread forms the rows of
         the right-hand side its half needs as it substitutes them, and writes the rows it owns
-        into ``out`` (contiguous, length ``n``) itself. The same numbers, to the bit, as
-        scipy's product followed by :meth:`solve_inplace`."""
+        into ``out`` (contiguous, length ``n``) itself. Scipy's product followed by
+        :meth:`solve_inplace` to round-off (the product's terms summed in four partial sums,
+        :mod:`ocl_sim.solve.kernel_source`)."""
         mod = _kernels(self.kd, self.lo, product.k)
         n, h, m = self.n, self.half, self.margin
         ell = product.cols, product.dM, product.dC, pM, pC

@@ -152,16 +152,15 @@ def _product_and_substitution(line, M, C):
     return f, product, pM, pC, ref, out
 
 
-def test_the_product_and_substitution_in_one_call_is_the_two_steps_to_the_bit(line):
+def test_the_product_and_substitution_in_one_call_is_the_two_steps(line):
     f, product, pM, pC, ref, out = _product_and_substitution(line, line.M, line.C)
     assert f.compiled().split
-    # the row sums run in the CSR product's order and the substitution is the same kernel's:
-    # not only round-off close, the same numbers (the pinned validation relies on it)
-    assert np.array_equal(out, ref)
-    f.compiled().threads = 1  # the halves one after the other
+    # the row sums in four partial sums: scipy's product to round-off
+    np.testing.assert_allclose(out, ref, rtol=0, atol=ROUND_OFF * np.abs(ref).max())
+    f.compiled().threads = 1  # the halves one after the other: the same numbers to the bit
     serial = np.empty(f.n)
     f.compiled().solve_product(product, pM, pC, serial)
-    assert np.array_equal(serial, ref)
+    assert np.array_equal(serial, out)
 
 
 def test_the_product_takes_the_union_of_the_two_patterns(line):
@@ -189,7 +188,7 @@ def test_the_product_and_substitution_on_one_chain(line):
     whole.solve_inplace(ref)
     out = np.empty(f.n)
     whole.solve_product(product, pM, pC, out)
-    assert np.array_equal(out, ref)
+    np.testing.assert_allclose(out, ref, rtol=0, atol=ROUND_OFF * np.abs(ref).max())
 
 
 def _overlap_like_band(n: int = 6000, kd: int = 12) -> tuple[np.ndarray, np.ndarray]:
