@@ -39,13 +39,13 @@ class Part:
             cb = np.vstack([cb, np.zeros((kd + 1 - cb.shape[0], cb.shape[1]))])
         m = cb.shape[1]
         self.invd = 1.0 / cb[0]
-        # R[i, k] = L[i, i − 1 − k]; with one level, kd rows of zeros after (below)
+        # R[i, k] = L[i, i − 1 − k] / L_ii; with one level, kd rows of zeros after (below)
         R = np.zeros((m + kd if lo == kd else m, kd))
         for k in range(kd):
             R[k + 1 : m, k] = cb[k + 1, : m - k - 1]
         R[:m] *= self.invd[:, None]  # each row over its diagonal (see the class)
         if lo == kd:  # one level: the backward sweep reads the forward's rows (kernel_source)
-            # L[r + 1 + j, r] = R[r + 1 + j, j]
+            # L[r + 1 + j, r] / L[r + 1 + j, r + 1 + j] = R[r + 1 + j, j]
             self.Rlo, self.Rhi, self.fseg = _levels(R, lo)
             self.fseg[:, 1] = m  # the padding rows are not substituted
             self.Clo, self.Chi, self.bseg = self.Rlo, self.Rhi, self.fseg
