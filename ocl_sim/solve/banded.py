@@ -35,6 +35,7 @@ __all__ = [
     "ColumnCacheFullError",
     "WINDOW_TOLERANCE",
     "lower_band",
+    "lower_band_and_pattern",
 ]
 
 #: Relative size of the solution at the window edges below which a column is accepted.
@@ -52,12 +53,22 @@ def lower_band(A: sp.spmatrix) -> NDArray[np.float64]:
     """A symmetric sparse matrix's lower triangle in LAPACK's band storage, ``ab[d, j] =
     A[j + d, j]``, shape ``(kd + 1, n)`` with ``kd`` the largest ``i − j`` of its stored
     lower entries (Fortran order)."""
+    return lower_band_and_pattern(A)[0]
+
+
+def lower_band_and_pattern(
+    A: sp.spmatrix,
+) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """:func:`lower_band` and, of the same shape, where ``A`` has a stored entry."""
     coo = sp.coo_matrix(A)
     lower = coo.row >= coo.col
-    kd = int(np.max(coo.row[lower] - coo.col[lower], initial=0))
+    d, j = coo.row[lower] - coo.col[lower], coo.col[lower]
+    kd = int(np.max(d, initial=0))
     ab = np.zeros((kd + 1, coo.shape[0]), order="F")
-    np.add.at(ab, (coo.row[lower] - coo.col[lower], coo.col[lower]), coo.data[lower])
-    return ab
+    np.add.at(ab, (d, j), coo.data[lower])
+    stored = np.zeros(ab.shape, dtype=bool)
+    stored[d, j] = True
+    return ab, stored
 
 
 class BandedCholesky:

@@ -28,7 +28,7 @@ import numpy as np
 import scipy.sparse as sp
 from numpy.typing import NDArray
 
-from ocl_sim.solve.banded import lower_band
+from ocl_sim.solve.banded import lower_band_and_pattern
 from ocl_sim.solve.kernel_layout import RowProduct
 from ocl_sim.solve.line_system import LineSystem
 from ocl_sim.solve.settings import HHTCoefficients
@@ -74,11 +74,7 @@ class LineBlocks:
         if not product.usable:
             return None
         A = coef.effective(line.M, line.C, line.K)
-        band = lower_band(A)
-        coo = sp.coo_matrix(A)
-        lower = coo.row >= coo.col
-        stored = np.zeros(band.shape, dtype=bool)
-        stored[coo.row[lower] - coo.col[lower], coo.col[lower]] = True
+        band, stored = lower_band_and_pattern(A)
         diagonals = (line.M.diagonal(), line.C.diagonal(), line.K.diagonal())
         return cls(band, stored, product, diagonals, (coef.c0, coef.w * coef.d0, coef.w))
 
