@@ -9,7 +9,7 @@ are the parts of the slack-dropper and contact system that depend on the line on
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -74,24 +74,48 @@ class LineSystem:
         Global DOF of each solver index.
     index
         Solver index of each global DOF; :attr:`ground` for fixed DOFs.
-    M, C, K
-        Mass, damping and taut stiffness in solver numbering.
     dropper_upper, dropper_lower
         Solver indices of each dropper's ends (``ground`` if fixed).
+    matrices
+        ``(M, C, K)``: mass, damping and taut stiffness in solver numbering, from a function
+        called on first use (:attr:`M`, :attr:`C`, :attr:`K`): a window of the line
+        (:mod:`ocl_sim.solve.window`) cuts them from the line's only where a path of the step
+        reads them, its fast path reading the band and rows cut for it instead.
     """
 
     model: Model
     perm: NDArray[np.intp]
     index: NDArray[np.intp]
-    M: sp.csr_matrix
-    C: sp.csr_matrix
-    K: sp.csr_matrix
     dropper_upper: NDArray[np.intp]
     dropper_lower: NDArray[np.intp]
+    matrices: Callable[[], tuple[sp.csr_matrix, sp.csr_matrix, sp.csr_matrix]] = field(repr=False)
     ground: int = field(init=False)
+    _mck: tuple[sp.csr_matrix, sp.csr_matrix, sp.csr_matrix] | None = field(
+        init=False, default=None, repr=False
+    )
 
     def __post_init__(self) -> None:
         self.ground = int(self.perm.size)
+
+    def _built(self) -> tuple[sp.csr_matrix, sp.csr_matrix, sp.csr_matrix]:
+        if self._mck is None:
+            self._mck = self.matrices()
+        return self._mck
+
+    @property
+    def M(self) -> sp.csr_matrix:
+        """Mass matrix in solver numbering."""
+        return self._built()[0]
+
+    @property
+    def C(self) -> sp.csr_matrix:
+        """Damping matrix in solver numbering."""
+        return self._built()[1]
+
+    @property
+    def K(self) -> sp.csr_matrix:
+        """Taut stiffness matrix in solver numbering."""
+        return self._built()[2]
 
     @property
     def n(self) -> int:
@@ -118,15 +142,14 @@ class LineSystem:
             return sp.csr_matrix(A.tocsr()[perm][:, perm])
 
         d = model.droppers
+        mck = (sub(model.M), sub(C), sub(model.K))
         return cls(
             model=model,
             perm=perm,
             index=index,
-            M=sub(model.M),
-            C=sub(C),
-            K=sub(model.K),
             dropper_upper=index[d.upper_dof],
             dropper_lower=index[d.lower_dof],
+            matrices=lambda: mck,
         )
 
     def point_rows(

@@ -196,27 +196,31 @@ class WindowRun:
         self, lo: int, hi: int, ends_m: tuple[float | None, float | None]
     ) -> tuple[LineSystem, FloatArray]:
         """The window's line system (sub-matrices, the absorbing zone in ``C``, dropper ends)
-        and the absorbing zones' damping ``σ m`` on its DOFs."""
+        and the absorbing zones' damping ``σ m`` on its DOFs. The sub-matrices are cut on
+        first use: the fast path reads the band and rows cut by :class:`LineBlocks` instead
+        (about a third of a move's cost on annexA_id2, docs/benchmarks.md)."""
         line, ws = self.line, self.ws
         n = hi - lo
         sigma = sponge_damping_per_s(
             self.x_dof_m[lo:hi], ends_m, ws.sponge_m, ws.sponge_damping_per_s
         )
         zone = sigma * self.mass_diag[lo:hi]
-        C = _submatrix(line.C, lo, hi)
-        if np.any(sigma):
-            C = sp.csr_matrix(C + sp.diags(zone))
+
+        def matrices() -> tuple[sp.csr_matrix, sp.csr_matrix, sp.csr_matrix]:
+            C = _submatrix(line.C, lo, hi)
+            if np.any(sigma):
+                C = sp.csr_matrix(C + sp.diags(zone))
+            return _submatrix(line.M, lo, hi), C, _submatrix(line.K, lo, hi)
+
         index = line.index
         local = np.where((index >= lo) & (index < hi), index - lo, n)
         wline = LineSystem(
             model=line.model,
             perm=line.perm[lo:hi],
             index=local,
-            M=_submatrix(line.M, lo, hi),
-            C=C,
-            K=_submatrix(line.K, lo, hi),
             dropper_upper=local[line.model.droppers.upper_dof],
             dropper_lower=local[line.model.droppers.lower_dof],
+            matrices=matrices,
         )
         return wline, zone
 

@@ -148,3 +148,28 @@ def test_windows_cut_from_the_line_are_the_windows_own_systems_to_the_bit(equili
     assert cut_counts["chunks"] > 1  # the window moved
     _assert_same(cut, own)
     assert cut_counts == own_counts
+
+
+def test_fast_windows_cut_no_sub_matrices(equilibrium, monkeypatch):
+    """On the fast path a window's ``M``, ``C``, ``K`` are never cut (their band and rows come
+    from the line's blocks); with the blocks off each window cuts its three."""
+    calls = {"n": 0}
+    cut = window._submatrix
+
+    def counted(*args):
+        calls["n"] += 1
+        return cut(*args)
+
+    monkeypatch.setattr(window, "_submatrix", counted)
+    _, counts = _passage(equilibrium, monkeypatch, WINDOW, True)
+    assert counts["chunks"] > 1 and calls["n"] == 0
+    built = window.WindowRun.__init__
+
+    def own_systems(self, *args, **kwargs):
+        built(self, *args, **kwargs)
+        self.blocks = None
+
+    monkeypatch.setattr(window, "_submatrix", counted)
+    monkeypatch.setattr(window.WindowRun, "__init__", own_systems)
+    _passage(equilibrium, monkeypatch, WINDOW, True)
+    assert calls["n"] > 0 and calls["n"] % 3 == 0
