@@ -147,6 +147,11 @@ def discretisation_advisories(
     return tuple(out)
 
 
+#: The coarsest condensation of the absorbing zones whose accuracy was measured on the seven
+#: cases of the suite (``solver.window.condense_every``, docs/dynamic.md "The window method").
+CONDENSE_MEASURED = 8
+
+
 def window_advisories(method: str, window: WindowSettings) -> tuple[str, ...]:
     """An advisory for a window smaller than the one whose accuracy was measured.
 
@@ -154,7 +159,9 @@ def window_advisories(method: str, window: WindowSettings) -> tuple[str, ...]:
     WindowSettings` reproduces the direct method's clause-9 values on all seven dynamic cases
     of the validation suite within the tolerances of issue 19 (docs/dynamic.md "The window
     method"); a shorter margin ahead or behind, a shorter absorbing zone, or a weaker one
-    (``sponge_damping_per_s · sponge_m``) was measured to depart more. The run still runs.
+    (``sponge_damping_per_s · sponge_m``) was measured to depart more, and so does a zone
+    condensed coarser than :data:`CONDENSE_MEASURED` or from nearer its inner edge than
+    ``condense_from``'s default. The run still runs.
     """
     if method != "window":
         return ()
@@ -167,6 +174,10 @@ def window_advisories(method: str, window: WindowSettings) -> tuple[str, ...]:
     strength, strength_d = (w.sponge_damping_per_s * w.sponge_m for w in (window, d))
     if strength < strength_d:
         short.append(f"sponge_damping_per_s x sponge_m {strength:g} < {strength_d:g} m/s")
+    if window.condense_every > max(d.condense_every, CONDENSE_MEASURED):
+        short.append(f"condense_every {window.condense_every} > {CONDENSE_MEASURED}")
+    if window.condense_every > 1 and window.condense_from < d.condense_from:
+        short.append(f"condense_from {window.condense_from:g} < {d.condense_from:g}")
     if not short:
         return ()
     return (

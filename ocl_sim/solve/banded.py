@@ -108,6 +108,9 @@ class BandedCholesky:
         self._band: NDArray[np.float64] | None = ab  # A, for the compiled substitution's blocks
         self._compiled: kernels.CompiledSubstitution | None = None
         self._compiled_tried = False
+        #: The kernels' lower level where the caller chooses it (None: the cheapest for this
+        #: factor, :func:`~ocl_sim.solve.kernel_layout.lower_level`)
+        self.level: int | None = None
 
     def solve(self, b: NDArray[np.float64]) -> NDArray[np.float64]:
         """``A⁻¹ b`` (``b`` of shape ``(n,)`` or ``(n, k)``)."""
@@ -137,7 +140,7 @@ class BandedCholesky:
             self._compiled_tried = True
             if self.n >= kernels.MIN_ROWS and self.kd >= 1 and kernels.available():
                 self._compiled = kernels.CompiledSubstitution(
-                    self._band, self.factor, self.split_margin()
+                    self._band, self.factor, self.split_margin(), self.level
                 )
             self._band = None  # the blocks are factorised: A itself is no longer needed
         return self._compiled

@@ -29,6 +29,8 @@ __all__ = ["CompiledLoop"]
 
 _NO_ROWS = np.zeros(0)
 _NO_EXTRA = np.zeros((0, 0))
+_NO_INT = np.zeros(0, dtype=np.intp)
+_NO_MAP = (_NO_INT, _NO_INT, _NO_INT, _NO_INT, _NO_ROWS)  # the window's DOFs are [lo, hi)
 
 
 class CompiledLoop:
@@ -80,12 +82,15 @@ class CompiledLoop:
         front_m: float = np.inf,
         u_rec: NDArray[np.float64] | None = None,
         lo_rec: int = 0,
+        reduction=None,
     ) -> tuple[int, int]:
         """Steps ``i0 … i1 − 1`` from the state ``s`` (updated in place to the last step
         taken); ``lead``/``front_m``: stop before the first step whose leading contact point is
         beyond ``front_m`` (the window's move); ``u_rec``: the whole line's vector the recorder
-        reads, the window's part at ``lo_rec``. Returns the first step not taken and the
-        status of the small system there (0 where the chunk ended or the window must move)."""
+        reads, the window's part at ``lo_rec`` (or, for a condensed window, where its
+        :class:`~ocl_sim.solve.window_condensed.Reduction` says). Returns the first step not
+        taken and the status of the small system there (0 where the chunk ended or the window
+        must move)."""
         c, cs = self.c, self.cs
         self.z[:] = s.z
         self.za[:] = s.za
@@ -105,7 +110,8 @@ class CompiledLoop:
                 (self.z, s.zv, self.za, s.pM, s.pC, s.v, self.Fp),
                 (self.act, self.slk, self.act_keep, self.slk_keep), self.extra, *c.rest,
                 c.cache.store, c.cache.clock, (self.F, self.dz, self.out_dofs, self.out_coef),
-                self.F_keep, _NO_ROWS if u_rec is None else u_rec, lo_rec, first, rest,
+                self.F_keep, _NO_ROWS if u_rec is None else u_rec, lo_rec,
+                _NO_MAP if reduction is None else reduction.compiled_arrays(), first, rest,
                 self.rec.packed,
             )  # fmt: skip
         finally:

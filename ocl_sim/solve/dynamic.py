@@ -281,7 +281,9 @@ def simulate(
     if settings.method == "window":
         if monitor is not None:
             raise ValueError("a monitor needs solver.method 'direct' (the whole line's state)")
-        run = WindowRun(coef, line, pant, track, R, kc, H0, False, extra, settings.window)
+        run = WindowRun(
+            coef, line, pant, track, R, kc, H0, False, extra, settings.window, rec.read_indices()
+        )
         state = run.start(u, F, active, slack, Fp_start, xs[0].min(), xs[0].max())
         t_loop = _time.perf_counter()
         with threadpool_limits(limits=1, user_api="blas"):

@@ -61,8 +61,8 @@ from ocl_sim.solve.compiled_rest import rest_of_step
 
 @numba.njit(nogil=True, cache=True)
 def steps(i0, i1, kern, prod, b0, b1, ground, u_rest, lead, front, state, sets, extra_all,
-          consts, line_consts, store, clock, outs, F_keep, u_rec, lo_rec, live_first, live,
-          rec):
+          consts, line_consts, store, clock, outs, F_keep, u_rec, lo_rec, rmap, live_first,
+          live, rec):
     mode, p0, p1, a1, h, m, n = kern
     R0, H0, f0, C0, D0, g0, v0, y0 = p0
     R1, H1, f1, C1, D1, g1, v1, y1 = p1
@@ -71,6 +71,7 @@ def steps(i0, i1, kern, prod, b0, b1, ground, u_rest, lead, front, state, sets, 
     act, slk, act_keep, slk_keep = sets
     F, dz, out_dofs, out_coef = outs
     r0, r1, r2, r3, r4 = rec
+    m_dofs, m_rows, m_ptr, m_col, m_val = rmap
     no_extra = np.zeros(0)
     iters = 0
     n_out = 0
@@ -117,8 +118,17 @@ def steps(i0, i1, kern, prod, b0, b1, ground, u_rest, lead, front, state, sets, 
                 n_slack += 1
         lv = live_first if i == i0 else live
         if u_rec.size:
-            for r in range(n):
-                u_rec[lo_rec + r] = ue[r]
+            if m_dofs.size:  # a condensed window: its DOFs, and the condensed ones read
+                for r in range(n):
+                    u_rec[m_dofs[r]] = ue[r]
+                for t in range(m_rows.size):
+                    acc = 0.0
+                    for q in range(m_ptr[t], m_ptr[t + 1]):
+                        acc += m_val[q] * ue[m_col[q]]
+                    u_rec[m_rows[t]] = acc
+            else:
+                for r in range(n):
+                    u_rec[lo_rec + r] = ue[r]
             record_step(i, u_rec, F, z, n_slack, lv, r0, r1, r2, r3, r4)
         else:
             record_step(i, ue, F, z, n_slack, lv, r0, r1, r2, r3, r4)

@@ -154,12 +154,17 @@ class CompiledSubstitution:
         Rows each half extends beyond the split: the one-sided width over which a column of
         ``A⁻¹`` at the split is above the tolerance, plus the half-bandwidth (``None``: never
         split, e.g. a static stiffness).
+    lo
+        The narrower kernel's width (None: :func:`~ocl_sim.solve.kernel_layout.lower_level`);
+        any width gives the same numbers, only the time and the kernels compiled differ.
     """
 
-    def __init__(self, ab: FloatArray, factor: FloatArray, split_margin: int | None) -> None:
+    def __init__(
+        self, ab: FloatArray, factor: FloatArray, split_margin: int | None, lo: int | None = None
+    ) -> None:
         kd, n = factor.shape[0] - 1, factor.shape[1]
         self.kd, self.n = kd, n
-        self.lo = lower_level(factor)
+        self.lo = lower_level(factor) if lo is None else min(max(lo, 1), kd)
         self.kernels = _kernels(kd, self.lo)
         self._factor = factor
         self._whole: Part | None = None

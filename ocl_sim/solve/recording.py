@@ -254,6 +254,15 @@ class Recorder:
                 env,
             )  # fmt: skip
 
+    def read_indices(self) -> NDArray[np.intp]:
+        """The solver indices of the line's vector that :meth:`record` reads (but the contact
+        points', which lie in the track: the section's nodes, dropper ends, supports, probes)."""
+        sec = self.section
+        idx = np.concatenate(
+            [sec.node_idx, sec.d_up, sec.d_low, self.sup_dofs.ravel(), self.prb_dofs.ravel()]
+        )
+        return np.unique(idx.astype(np.intp))
+
     def record(self, i: int, ue: NDArray, F_pairs: NDArray, z_now: NDArray, n_slack: int) -> None:
         """Step ``i``: line displacement ``ue`` (solver numbering, with the ground entry)."""
         if self.packed is not None:

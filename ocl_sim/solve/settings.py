@@ -49,6 +49,12 @@ class WindowSettings:
     chunk_m
         Distance the window moves at a time [m]: its front lies ``ahead_m`` to
         ``ahead_m + chunk_m`` beyond the leading pantograph.
+    condense_every
+        Deep in the absorbing zones, keep every ``condense_every``-th bare wire node and
+        condense the others onto them (:mod:`ocl_sim.solve.window_condensed`); 1: none.
+    condense_from
+        Depth ``ξ_c`` into a zone from which it is condensed (where its damping exceeds
+        ``σ_max ξ_c²``).
     """
 
     ahead_m: float = 400.0
@@ -56,12 +62,16 @@ class WindowSettings:
     sponge_m: float = 600.0
     sponge_damping_per_s: float = 3.3
     chunk_m: float = 50.0
+    condense_every: int = 1
+    condense_from: float = 0.3
 
     def __post_init__(self) -> None:
         if min(self.ahead_m, self.behind_m, self.chunk_m) <= 0.0:
             raise ValueError("window lengths ahead_m, behind_m and chunk_m must be positive")
         if self.sponge_m < 0.0 or self.sponge_damping_per_s < 0.0:
             raise ValueError("sponge_m and sponge_damping_per_s must not be negative")
+        if self.condense_every < 1 or not 0.0 <= self.condense_from < 1.0:
+            raise ValueError("condense_every must be at least 1 and condense_from in [0, 1)")
 
 
 @dataclass(frozen=True)

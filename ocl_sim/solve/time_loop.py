@@ -105,7 +105,7 @@ def window_loop(
             fast = CompiledLoop.build(win.const, rec)
         if fast is not None:  # compiled up to a checkpoint, a move or a step that needs Python
             end = min(n_steps, -(-i // report_every) * report_every)
-            i, status = fast.run(s, i, end + 1, lead_all, win.front_m, u_rec, win.lo)
+            i, status = fast.run(s, i, end + 1, lead_all, win.front_m, u_rec, win.lo, win.reduction)
             if i > end:
                 if end % report_every == 0:
                     _checkpoint(s, t[end], end / n_steps, progress)
@@ -113,7 +113,7 @@ def window_loop(
             if status == 0:  # the window moves first
                 continue
         advance(win.const, s, i)
-        u_rec[win.lo : win.hi] = s.u
+        win.write(u_rec, s.u)
         rec.record(i, u_rec, s.F, s.z, s.slack.size)
         if i % report_every == 0:
             _checkpoint(s, t[i], i / n_steps, progress)

@@ -47,6 +47,7 @@ import numpy as np
 import scipy.sparse as sp
 from numpy.typing import NDArray
 
+from ocl_sim.solve import zone_condensation
 from ocl_sim.solve.banded import BandedCholesky, ColumnCache
 from ocl_sim.solve.contact import ContactTrack
 from ocl_sim.solve.line_system import (
@@ -59,6 +60,7 @@ from ocl_sim.solve.line_system import (
 from ocl_sim.solve.settings import HHTCoefficients, WindowSettings
 from ocl_sim.solve.step_state import StepConstants, StepState
 from ocl_sim.solve.window_blocks import LineBlocks
+from ocl_sim.solve.window_condensed import Reduction, condensed_system
 
 __all__ = ["Window", "WindowRun", "sponge_damping_per_s", "window_range"]
 
@@ -131,14 +133,38 @@ class Window:
     front_m: float
     droppers: NDArray[np.intp]
     const: StepConstants
+    reduction: Reduction | None = None
 
     @property
     def n(self) -> int:
-        return self.hi - self.lo
+        return self.hi - self.lo if self.reduction is None else int(self.reduction.keep.size)
+
+    @property
+    def dofs(self) -> NDArray[np.intp]:
+        """Solver index of each of the window's unknowns."""
+        if self.reduction is None:
+            return np.arange(self.lo, self.hi, dtype=np.intp)
+        return self.reduction.dofs
 
     def to_local(self, idx: NDArray[np.intp], ground: int) -> NDArray[np.intp]:
         """Local indices of solver indices ``idx`` (``ground`` of the line → the window's)."""
+        if self.reduction is not None:
+            return self.reduction.lmap[np.asarray(idx, dtype=np.intp)]
         return _to_local(idx, self.lo, self.hi, ground)
+
+    def expand(self, x: FloatArray) -> FloatArray:
+        """A vector on the window's unknowns on every DOF of ``[lo, hi)`` (condensed DOFs at
+        their static response)."""
+        if self.reduction is None:
+            return x[: self.n]
+        return self.reduction.expand(x, self.hi - self.lo)
+
+    def write(self, u_rec: FloatArray, u: FloatArray) -> None:
+        """The window's part of the line's vector the recorder reads, from ``u``."""
+        if self.reduction is None:
+            u_rec[self.lo : self.hi] = u[: self.n]
+        else:
+            self.reduction.write(u_rec, u)
 
     def slack_from(self, droppers: NDArray[np.intp]) -> NDArray[np.intp]:
         """Positions in :attr:`droppers` of the line's droppers ``droppers`` (those not in the
@@ -165,6 +191,9 @@ class WindowRun:
         As for :meth:`StepConstants.build`.
     ws
         The window's settings.
+    recorded
+        The solver indices the recorder reads (where the zones are condensed, those of them
+        condensed are computed for it each step, :mod:`ocl_sim.solve.window_condensed`).
     """
 
     def __init__(
@@ -179,6 +208,7 @@ class WindowRun:
         with_velocity: bool,
         head_extra: FloatArray | None,
         ws: WindowSettings,
+        recorded: NDArray[np.intp] | None = None,
     ) -> None:
         self.coef, self.line, self.pant, self.track = coef, line, pant, track
         self.R, self.kc, self.H0 = np.asarray(R, dtype=float), kc, H0
@@ -186,6 +216,13 @@ class WindowRun:
         self.x_dof_m = chainage_of_dofs(line.model)[line.perm]
         self.mass_diag = line.M.diagonal()
         self.blocks = LineBlocks.build(coef, line)  # the windows' bands and products cut from it
+        self.recorded = np.zeros(line.n + 1, dtype=bool)  # what the recorder reads
+        if recorded is not None:
+            self.recorded[recorded] = True
+        self.runs = self.updates = None
+        if ws.condense_every > 1 and self.blocks is not None:  # zones condensed deep inside
+            self.runs = zone_condensation.runs(line, ws.condense_every)
+            self.updates = zone_condensation.line_updates(line, self.runs)
         self.factorise_s = 0.0
         self.columns_computed = 0
         self.iterations = 0
@@ -233,12 +270,28 @@ class WindowRun:
         constants)."""
         lo, hi, ends = window_range(self.x_dof_m, rear_m, front_m, self.ws)
         wline, zone = self._line(lo, hi, ends)
-        blocks = self.blocks
+        blocks, reduced = self.blocks, None
         t0 = _time.perf_counter()
-        if blocks is not None:  # cut from the line's: the same factor to the bit
+        if self.runs is not None and np.any(zone):
+            ws = self.ws
+            sigma = sponge_damping_per_s(
+                self.x_dof_m[lo:hi], ends, ws.sponge_m, ws.sponge_damping_per_s
+            )
+            deep = ws.condense_from**2 * ws.sponge_damping_per_s
+            reduced = condensed_system(
+                self.line, blocks, self.runs, self.updates, lo, hi, sigma, zone, deep,
+                self.recorded,
+            )  # fmt: skip
+        if reduced is not None:
+            band, product, wline, reduction, level = reduced
+            factor = BandedCholesky.from_band(band)
+            factor.level = level  # the kernels of the window uncondensed: compiled once
+        elif blocks is not None:  # cut from the line's: the same factor to the bit
             factor = BandedCholesky.from_band(blocks.window_band(lo, hi, zone))
+            product, reduction = blocks.window_product(lo, hi, zone), None
         else:
             factor = BandedCholesky(self.coef.effective(wline.M, wline.C, wline.K))
+            product, reduction = None, None
         self.factorise_s += _time.perf_counter() - t0
         # the droppers with an end in the window: those wholly outside are at rest
         ground = wline.ground
@@ -247,20 +300,24 @@ class WindowRun:
         aset = line_active_set(cache, wline, self.R, self.kc, self.coef.w, drops)
         f_rest = slack_at_rest_load(wline, self.R)
         u_rest = None if f_rest is None else factor.solve(f_rest[: wline.n])
+        if reduction is None:
+            track = self._track(lo, hi)
+        else:
+            track = replace(self.track, dofs=reduction.lmap[self.track.dofs], ground=wline.n)
         const = StepConstants.build(
             self.coef,
             wline,
             self.pant,
-            self._track(lo, hi),
+            track,
             factor,
             aset,
             u_rest,
             self.H0,
             with_velocity=self.with_velocity,
             head_extra=self.head_extra,
-            product=None if blocks is None else blocks.window_product(lo, hi, zone),
+            product=product,
         )
-        return Window(lo, hi, front_m + self.ws.chunk_m, drops, const)
+        return Window(lo, hi, front_m + self.ws.chunk_m, drops, const, reduction)
 
     def _retire(self, win: Window) -> None:
         self.columns_computed += win.const.cache.computed
@@ -281,7 +338,7 @@ class WindowRun:
         win = self.open(rear_m, front_m)
         self.window = win
         u = np.zeros(win.n + 1)
-        u[: win.n] = u_full[win.lo : win.hi]
+        u[: win.n] = u_full[win.dofs]
         return StepState.start(win.const, u, F, active, win.slack_from(slack), Fp_start)
 
     def move(self, s: StepState, rear_m: float, front_m: float) -> StepState:
@@ -301,17 +358,28 @@ class WindowRun:
             self._retire(self.window)
 
     def _carry(self, s: StepState, old: Window, win: Window) -> StepState:
-        """``s`` on ``old`` → a state on ``win`` (at rest where ``s`` had none)."""
+        """``s`` on ``old`` → a state on ``win`` (at rest where ``s`` had none; a DOF ``old``
+        condensed and ``win`` keeps starts from its static response there)."""
         c = win.const
         lo0, hi0 = old.lo, old.hi
-        n_old = hi0 - lo0
-        a, b = max(lo0, win.lo), min(hi0, win.hi)
+        n_old = old.n
+        if old.reduction is None and win.reduction is None:
+            a, b = max(lo0, win.lo), min(hi0, win.hi)
 
-        def moved(x: FloatArray) -> FloatArray:
-            y = np.zeros(win.n)
-            if b > a:
-                y[a - win.lo : b - win.lo] = x[a - lo0 : b - lo0]
-            return y
+            def moved(x: FloatArray) -> FloatArray:
+                y = np.zeros(win.n)
+                if b > a:
+                    y[a - win.lo : b - win.lo] = x[a - lo0 : b - lo0]
+                return y
+
+        else:
+            pos = win.dofs - lo0
+            inside = (pos >= 0) & (pos < hi0 - lo0)
+
+            def moved(x: FloatArray) -> FloatArray:
+                y = np.zeros(win.n)
+                y[inside] = old.expand(x)[pos[inside]]
+                return y
 
         u_full = np.zeros(win.n + 1)
         u_full[: win.n] = moved(s.u)
@@ -322,7 +390,9 @@ class WindowRun:
         new.pM[:] = moved(s.pM)
         new.pC[:] = moved(s.pC)
         new.z, new.zv, new.za, new.f_int = s.z, s.zv, s.za, s.f_int
-        g = np.where(s.prev_dofs < n_old, s.prev_dofs + lo0, self.line.ground)
+        old_dofs = old.dofs
+        at = old_dofs[np.minimum(s.prev_dofs, max(n_old - 1, 0))]
+        g = np.where(s.prev_dofs < n_old, at, self.line.ground)
         new.prev_dofs = win.to_local(g, self.line.ground)
         new.prev_coef = s.prev_coef
         return new

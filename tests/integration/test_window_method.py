@@ -10,6 +10,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -68,22 +69,46 @@ def test_the_window_converges_to_the_direct_method_as_it_grows(tmp_path, n_spans
     sel = _in_section(direct, prep)
     F_ref = direct.series.contact_force_N[0, sel]
     errors = []
-    d = WindowSettings()
     for s in SCALES:
-        ws = WindowSettings(
-            ahead_m=d.ahead_m * s,
-            behind_m=d.behind_m * s,
-            sponge_m=d.sponge_m * s,
-            sponge_damping_per_s=d.sponge_damping_per_s / s,
-            chunk_m=d.chunk_m * s,
-        )
-        win, _ = _run(sc, method="window", window=ws)
+        win, _ = _run(sc, method="window", window=_scaled(s))
         assert win.windows > 1
         F = win.series.contact_force_N[0, sel]
         errors.append(float(np.sqrt(np.mean((F - F_ref) ** 2)) / F_ref.std()))
     assert errors[0] > errors[1] > errors[2], errors
     # |σ(F) − σ(F_ref)| ≤ rms(F − F_ref): the largest window is within issue 19's 0.5 % of σ
     assert errors[2] < 0.005, errors
+
+
+def test_condensed_zones_converge_to_the_window_they_condense(tmp_path) -> None:
+    """Condensing the zones deep inside onto every n-th bare node (``condense_every``) departs
+    from the same window uncondensed by less than issue 19's 0.5 % of σ, and less the fewer
+    nodes it condenses (n = 8, 4, 2; n = 1 is the window itself, to the bit:
+    ``tests/unit/solve/test_compiled_loop.py``)."""
+    sc = _scenario(tmp_path, 24, [0.0])
+    base = _scaled(SCALES[-1])
+    ref, prep = _run(sc, method="window", window=base)
+    sel = _in_section(ref, prep)
+    F_ref = ref.series.contact_force_N[0, sel]
+    errors = []
+    for n in (8, 4, 2):
+        win, _ = _run(sc, method="window", window=replace(base, condense_every=n))
+        F = win.series.contact_force_N[0, sel]
+        errors.append(float(np.sqrt(np.mean((F - F_ref) ** 2)) / F_ref.std()))
+    assert errors[0] >= errors[1] >= errors[2] > 0.0, errors
+    assert errors[0] < 0.005, errors
+
+
+def _scaled(s: float) -> WindowSettings:
+    """The default window scaled by ``s``: every length times ``s``, the damping over ``s``."""
+    d = WindowSettings()
+    return WindowSettings(
+        ahead_m=d.ahead_m * s,
+        behind_m=d.behind_m * s,
+        sponge_m=d.sponge_m * s,
+        sponge_damping_per_s=d.sponge_damping_per_s / s,
+        chunk_m=d.chunk_m * s,
+        condense_every=1,
+    )
 
 
 def _in_section(sim, prep) -> np.ndarray:

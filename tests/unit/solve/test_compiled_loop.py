@@ -20,7 +20,13 @@ SETTINGS = DynamicSettings(1e-3, 1e6, 0.0125, 1e-4)
 WINDOW = dataclasses.replace(
     SETTINGS,
     method="window",
-    window=WindowSettings(ahead_m=60.0, behind_m=40.0, sponge_m=60.0, chunk_m=10.0),
+    window=WindowSettings(
+        ahead_m=60.0, behind_m=40.0, sponge_m=60.0, chunk_m=10.0, condense_every=1
+    ),
+)
+#: The same window with its zones condensed deep inside (ocl_sim.solve.window_condensed).
+CONDENSED = dataclasses.replace(
+    WINDOW, window=dataclasses.replace(WINDOW.window, condense_every=4, condense_from=0.3)
 )
 
 
@@ -62,7 +68,9 @@ def _assert_same(a, b) -> None:
                 np.testing.assert_array_equal(xi, yi, err_msg=f.name)
 
 
-@pytest.mark.parametrize("settings", [SETTINGS, WINDOW], ids=["direct", "window"])
+@pytest.mark.parametrize(
+    "settings", [SETTINGS, WINDOW, CONDENSED], ids=["direct", "window", "condensed"]
+)
 @pytest.mark.parametrize("kernel", ["two threads", "halves on one", "whole"])
 def test_compiled_chunks_are_the_python_steps_to_the_bit(
     equilibrium, monkeypatch, settings, kernel
@@ -173,3 +181,26 @@ def test_fast_windows_cut_no_sub_matrices(equilibrium, monkeypatch):
     monkeypatch.setattr(window.WindowRun, "__init__", own_systems)
     _passage(equilibrium, monkeypatch, WINDOW, True)
     assert calls["n"] > 0 and calls["n"] % 3 == 0
+
+
+def test_condensed_windows_are_smaller_and_condense_nothing_at_one(equilibrium, monkeypatch):
+    """The condensed passage runs on smaller windows and differs from the uncondensed one;
+    ``condense_every`` 1 runs the uncondensed window, as a zone too shallow to condense does."""
+    sizes = []
+    opened = window.WindowRun.open
+
+    def sized(self, *args):
+        win = opened(self, *args)
+        sizes.append((win.n, win.hi - win.lo, win.reduction is not None))
+        return win
+
+    monkeypatch.setattr(window.WindowRun, "open", sized)
+    condensed, _ = _passage(equilibrium, monkeypatch, CONDENSED, True)
+    assert any(r and n < full for n, full, r in sizes)
+    plain, _ = _passage(equilibrium, monkeypatch, WINDOW, True)
+    assert not np.array_equal(condensed.contact_force_N, plain.contact_force_N)
+    shallow = dataclasses.replace(
+        WINDOW, window=dataclasses.replace(WINDOW.window, condense_every=4, condense_from=0.999)
+    )
+    none, _ = _passage(equilibrium, monkeypatch, shallow, True)
+    _assert_same(plain, none)

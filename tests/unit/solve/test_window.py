@@ -86,6 +86,14 @@ def test_a_window_smaller_than_the_measured_one_gets_an_advisory():
     assert "behind_m" not in line and "solver.method direct" in line
     # longer and stronger than the defaults: nothing to say
     assert window_advisories("window", WindowSettings(behind_m=500.0, sponge_m=900.0)) == ()
+    # the zones condensed as measured, or not at all: nothing to say; coarser or nearer the
+    # zone's inner edge: an advisory
+    for every in (1, 4, 8):
+        assert window_advisories("window", WindowSettings(condense_every=every)) == ()
+    (line,) = window_advisories("window", WindowSettings(condense_every=16, condense_from=0.1))
+    assert "condense_every 16 > 8" in line and "condense_from 0.1 < 0.3" in line
+    with pytest.raises(ValueError, match="condense_every"):
+        WindowSettings(condense_every=0)
 
 
 def test_the_scenario_s_window_defaults_are_the_solver_s():
