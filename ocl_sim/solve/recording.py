@@ -255,13 +255,10 @@ class Recorder:
             )  # fmt: skip
 
     def read_indices(self) -> NDArray[np.intp]:
-        """The solver indices of the line's vector that :meth:`record` reads (but the contact
-        points', which lie in the track: the section's nodes, dropper ends, supports, probes)."""
-        sec = self.section
-        idx = np.concatenate(
-            [sec.node_idx, sec.d_up, sec.d_low, self.sup_dofs.ravel(), self.prb_dofs.ravel()]
-        )
-        return np.unique(idx.astype(np.intp))
+        """The solver indices :meth:`record` reads beyond the contact points' (the section's
+        nodes, dropper ends, supports, probes)."""
+        s, sup, prb = self.section, self.sup_dofs.ravel(), self.prb_dofs.ravel()
+        return np.unique(np.concatenate([s.node_idx, s.d_up, s.d_low, sup, prb]).astype(np.intp))
 
     def record(self, i: int, ue: NDArray, F_pairs: NDArray, z_now: NDArray, n_slack: int) -> None:
         """Step ``i``: line displacement ``ue`` (solver numbering, with the ground entry)."""
