@@ -16,7 +16,7 @@ from numpy.typing import NDArray
 from ocl_sim.solve.kernel_layout import RowProduct
 from ocl_sim.solve.zone_condensation import Condensed
 
-__all__ = ["reduced_band", "reduced_product"]
+__all__ = ["diagonal_update_local", "reduced_band", "reduced_product"]
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]

@@ -32,9 +32,9 @@ before and after it). A run's displacement is replaced by its static response to
 A run couples only to its masters (the wire's elements join neighbouring nodes only), so the
 runs condense independently, and a run's ``X`` and its blocks of ``M``, ``K`` and the wires'
 ``C`` do not depend on where a window lies; only an absorbing zone's damping on the run's DOFs
-does (:func:`diagonal_update`). Statically exact: for loads on the kept DOFs the reduced
-stiffness gives the full system's displacements there, and ``X u_m`` on the runs
-(``tests/unit/solve/test_zone_condensation.py``).
+does (:func:`~ocl_sim.solve.condensed_blocks.diagonal_update_local`). Statically exact: for
+loads on the kept DOFs the reduced stiffness gives the full system's displacements there, and
+``X u_m`` on the runs (``tests/unit/solve/test_zone_condensation.py``).
 """
 
 from __future__ import annotations
@@ -53,7 +53,6 @@ __all__ = [
     "Runs",
     "bare_dofs",
     "condense",
-    "diagonal_update",
     "line_updates",
     "run_updates",
     "runs",
@@ -218,14 +217,6 @@ def run_updates(A: sp.spmatrix, runs_: Runs) -> tuple[FloatArray, ...]:
         XtAsm = Xt @ Asm
         out.append(XtAsm + XtAsm.transpose(0, 2, 1) + Xt @ (Ass @ X))
     return tuple(out)
-
-
-def diagonal_update(d: FloatArray, runs_: Runs) -> tuple[FloatArray, ...]:
-    """Per group, ``Xᵀ diag(d_s) X`` on each run's masters for a diagonal term ``d`` (per solver
-    index; an absorbing zone's damping ``σ m``): what condensing adds for it."""
-    return tuple(
-        np.einsum("rsi,rs,rsj->rij", X, d[S], X) for S, X in zip(runs_.slaves, runs_.X, strict=True)
-    )
 
 
 @dataclass(frozen=True)

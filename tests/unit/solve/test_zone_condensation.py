@@ -10,7 +10,7 @@ from builders import simple_line
 
 from ocl_sim.solve import zone_condensation as zc
 from ocl_sim.solve.banded import lower_band
-from ocl_sim.solve.condensed_blocks import reduced_band, reduced_product
+from ocl_sim.solve.condensed_blocks import diagonal_update_local, reduced_band, reduced_product
 from ocl_sim.solve.equilibrium import solve_equilibrium
 from ocl_sim.solve.line_system import LineSystem
 from ocl_sim.solve.settings import DynamicSettings
@@ -99,10 +99,13 @@ def test_a_rigid_translation_and_the_mass_are_kept(line):
 
 
 def test_a_diagonal_term_updates_as_the_general_case(line):
+    """An absorbing zone's damping (a diagonal, per window) updates as any matrix does."""
     runs = zc.runs(line, 4)
+    cond = zc.condense(runs, zc.line_updates(line, runs), 0, line.n, np.ones(line.n, bool))
     d = np.random.default_rng(1).uniform(0.0, 2.0, line.n)
     general = zc.run_updates(sp.diags(d), runs)
-    for a, b in zip(zc.diagonal_update(d, runs), general, strict=True):
+    assert cond.keep.size == line.n - sum(S.size for S in runs.slaves)
+    for a, b in zip(diagonal_update_local(d, cond), general, strict=True):
         np.testing.assert_allclose(a, b, rtol=1e-12, atol=0)
 
 
