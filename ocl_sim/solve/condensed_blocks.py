@@ -16,16 +16,19 @@ from numpy.typing import NDArray
 from ocl_sim.solve.kernel_layout import RowProduct
 from ocl_sim.solve.zone_condensation import Condensed
 
-__all__ = ["diagonal_update_local", "reduced_band", "reduced_product"]
+__all__ = ["diagonal_update_local", "effective_updates", "reduced_band", "reduced_product"]
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
 
 
-def _effective_updates(
+def effective_updates(
     cond: Condensed, zone: FloatArray, coef: tuple[float, float, float]
 ) -> tuple[tuple[FloatArray, FloatArray, FloatArray], ...]:
-    """Per group ``(U_M, U_C with the zone, U_A = c0 U_M + c_d U_C + w U_K)``."""
+    """Per group ``(U_M, U_C, U_A = c0 U_M + c_d U_C + w U_K)``, ``U_C`` with the zones'
+    damping ``zone`` (``σ m``, local) and ``coef = (c0, c_d, w)`` the weights of the effective
+    matrix ``A = c0 M + c_d C + w K``: once per window, for :func:`reduced_band` and
+    :func:`reduced_product`."""
     c0, cd, w = coef
     out = []
     for (UM, UC, UK), Uz in zip(cond.updates, diagonal_update_local(zone, cond), strict=True):
@@ -35,19 +38,17 @@ def _effective_updates(
 
 
 def diagonal_update_local(d: FloatArray, cond: Condensed) -> tuple[FloatArray, ...]:
-    """:func:`diagonal_update` for the runs of one window (``d`` on its local DOFs)."""
+    """Per group, ``Xᵀ diag(d_s) X`` on each run's masters for a diagonal term ``d`` on the
+    window's local DOFs (an absorbing zone's damping ``σ m``)."""
     return tuple(
         np.einsum("rsi,rs,rsj->rij", X, d[S], X) for S, X in zip(cond.slaves, cond.X, strict=True)
     )
 
 
-def reduced_band(
-    ab: FloatArray, cond: Condensed, zone: FloatArray, coef: tuple[float, float, float]
-) -> FloatArray:
-    """The condensed window's effective matrix in lower band storage, from the window's own
-    band ``ab`` (``ab[d, j] = A[j + d, j]``, its zones' damping in ``C``), the zones'
-    damping ``zone`` (``σ m``, local) and the weights ``coef = (c0, c_d, w)`` of
-    ``A = c0 M + c_d C + w K``: ``Tᵀ A T``."""
+def reduced_band(ab: FloatArray, cond: Condensed, updates) -> FloatArray:
+    """The condensed window's effective matrix ``Tᵀ A T`` in lower band storage, from the
+    window's own band ``ab`` (``ab[d, j] = A[j + d, j]``, its zones' damping in ``C``) and the
+    runs' :func:`effective_updates`."""
     red, kd = cond.reduced, ab.shape[0] - 1
     # a kept column whose band rows hold no condensed DOF is copied as it is; the others'
     # entries move to their reduced rows
@@ -62,7 +63,7 @@ def reduced_band(
     c_f = np.broadcast_to(red[j], i.shape)[both]
     v_f = ab[:, j[0]][both]
     runs_ = []  # the runs' updates on their masters (a master may bound two runs)
-    for Mst, (_, _, UA) in zip(cond.masters, _effective_updates(cond, zone, coef), strict=True):
+    for Mst, (_, _, UA) in zip(cond.masters, updates, strict=True):
         r = red[Mst]  # (runs, 4)
         ri = np.repeat(r, 4, axis=1).ravel()
         rj = np.tile(r, (1, 4)).ravel()
@@ -93,9 +94,9 @@ def _free_place(
     cols[rows, pad.argmax(axis=1)] = col
 
 
-def reduced_product(prod: RowProduct, cond: Condensed, zone: FloatArray) -> RowProduct:
+def reduced_product(prod: RowProduct, cond: Condensed, updates) -> RowProduct:
     """The condensed window's ``[Tᵀ M T  Tᵀ C T]`` row by row, from the window's own rows
-    ``prod`` (its zones' damping in ``C``) and ``zone``.
+    ``prod`` (its zones' damping in ``C``) and the runs' :func:`effective_updates`.
 
     A run's masters keep their rows' ``k`` places: the two places of each master row that held
     the run's nearest node (its ``w`` and ``θ``) take the run's other master instead, and the
@@ -106,9 +107,7 @@ def reduced_product(prod: RowProduct, cond: Condensed, zone: FloatArray) -> RowP
     red, keep = cond.reduced, cond.keep
     cols = prod.cols[keep].astype(np.intp)  # (kept rows, k): local columns until the end
     dM, dC = prod.dM[keep], prod.dC[keep]
-    for S, Mst, (UM, UC, _) in zip(
-        cond.slaves, cond.masters, _effective_updates(cond, zone, (0.0, 0.0, 0.0)), strict=True
-    ):
+    for S, Mst, (UM, UC, _) in zip(cond.slaves, cond.masters, updates, strict=True):
         r = np.repeat(np.arange(S.shape[0]), 2)  # the run of each master row
         a = np.tile(np.arange(2), S.shape[0])  # the row's DOF of its node: w, θ
         for side, near, other in ((0, S[:, 0:2], Mst[:, 2:4]), (2, S[:, -2:], Mst[:, 0:2])):

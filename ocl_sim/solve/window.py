@@ -231,11 +231,12 @@ class WindowRun:
 
     def _line(
         self, lo: int, hi: int, ends_m: tuple[float | None, float | None]
-    ) -> tuple[LineSystem, FloatArray]:
-        """The window's line system (sub-matrices, the absorbing zone in ``C``, dropper ends)
-        and the absorbing zones' damping ``σ m`` on its DOFs. The sub-matrices are cut on
-        first use: the fast path reads the band and rows cut by :class:`LineBlocks` instead
-        (about a third of a move's cost on annexA_id2, docs/benchmarks.md)."""
+    ) -> tuple[LineSystem, FloatArray, FloatArray]:
+        """The window's line system (sub-matrices, the absorbing zone in ``C``, dropper ends),
+        the absorbing zones' damping ``σ m`` and their rate ``σ`` on its DOFs. The
+        sub-matrices are cut on first use: the fast path reads the band and rows cut by
+        :class:`LineBlocks` instead (about a third of a move's cost on annexA_id2,
+        docs/benchmarks.md)."""
         line, ws = self.line, self.ws
         n = hi - lo
         sigma = sponge_damping_per_s(
@@ -259,7 +260,7 @@ class WindowRun:
             dropper_lower=local[line.model.droppers.lower_dof],
             matrices=matrices,
         )
-        return wline, zone
+        return wline, zone, sigma
 
     def _track(self, lo: int, hi: int) -> ContactTrack:
         dofs = _to_local(self.track.dofs, lo, hi, self.line.ground)
@@ -269,14 +270,11 @@ class WindowRun:
         """The window for contact points between ``rear_m`` and ``front_m`` (and its step
         constants)."""
         lo, hi, ends = window_range(self.x_dof_m, rear_m, front_m, self.ws)
-        wline, zone = self._line(lo, hi, ends)
+        wline, zone, sigma = self._line(lo, hi, ends)
         blocks, reduced = self.blocks, None
         t0 = _time.perf_counter()
         if self.runs is not None and np.any(zone):
             ws = self.ws
-            sigma = sponge_damping_per_s(
-                self.x_dof_m[lo:hi], ends, ws.sponge_m, ws.sponge_damping_per_s
-            )
             deep = ws.condense_from**2 * ws.sponge_damping_per_s
             reduced = condensed_system(
                 self.line, blocks, self.runs, self.updates, lo, hi, sigma, zone, deep,

@@ -29,7 +29,7 @@ import scipy.sparse as sp
 from numpy.typing import NDArray
 
 from ocl_sim.solve import zone_condensation as zc
-from ocl_sim.solve.condensed_blocks import reduced_band, reduced_product
+from ocl_sim.solve.condensed_blocks import effective_updates, reduced_band, reduced_product
 from ocl_sim.solve.kernel_layout import RowProduct, lower_level
 from ocl_sim.solve.line_system import LineSystem
 
@@ -124,11 +124,12 @@ def condensed_system(
     cond = _narrow(runs, updates, lo, hi, sigma > deep_per_s, ab.shape[0] - 1)
     if cond.keep.size == hi - lo:
         return None
-    band = reduced_band(ab, cond, zone, blocks.coef)
+    ups = effective_updates(cond, zone, blocks.coef)  # once for the band and the rows
+    band = reduced_band(ab, cond, ups)
     if band.shape[0] < ab.shape[0]:  # the window's own half-bandwidth: the same kernels
         band = np.vstack([band, np.zeros((ab.shape[0] - band.shape[0], band.shape[1]))])
         band = np.asfortranarray(band)
-    product = reduced_product(blocks.window_product(lo, hi, zone), cond, zone)
+    product = reduced_product(blocks.window_product(lo, hi, zone), cond, ups)
     X, slaves = _slave_rows(cond)
     rec = slaves[recorded[lo + slaves]]
     n = cond.keep.size

@@ -10,7 +10,12 @@ from builders import simple_line
 
 from ocl_sim.solve import zone_condensation as zc
 from ocl_sim.solve.banded import lower_band
-from ocl_sim.solve.condensed_blocks import diagonal_update_local, reduced_band, reduced_product
+from ocl_sim.solve.condensed_blocks import (
+    diagonal_update_local,
+    effective_updates,
+    reduced_band,
+    reduced_product,
+)
 from ocl_sim.solve.equilibrium import solve_equilibrium
 from ocl_sim.solve.line_system import LineSystem
 from ocl_sim.solve.settings import DynamicSettings
@@ -145,7 +150,8 @@ def test_a_windows_reduced_band_is_its_condensed_effective_matrix(window_case):
     line, coef, blocks, lo, hi, zone, cond = window_case
     assert 0 < cond.keep.size < hi - lo
     weights = (coef.c0, coef.w * coef.d0, coef.w)
-    band = reduced_band(blocks.window_band(lo, hi, zone), cond, zone, weights)
+    ups = effective_updates(cond, zone, weights)
+    band = reduced_band(blocks.window_band(lo, hi, zone), cond, ups)
     M, K = (sp.csr_matrix(A[lo:hi, lo:hi]) for A in (line.M, line.K))
     C = sp.csr_matrix(line.C[lo:hi, lo:hi]) + sp.diags(zone)
     T = _T(cond)
@@ -160,7 +166,8 @@ def test_a_windows_reduced_band_is_its_condensed_effective_matrix(window_case):
 def test_a_windows_reduced_rows_are_its_condensed_product(window_case):
     """On the stitched line a joint of two wires bounds runs of both: the rows add both."""
     line, _, blocks, lo, hi, zone, cond = window_case
-    prod = reduced_product(blocks.window_product(lo, hi, zone), cond, zone)
+    ups = effective_updates(cond, zone, blocks.coef)
+    prod = reduced_product(blocks.window_product(lo, hi, zone), cond, ups)
     M = sp.csr_matrix(line.M[lo:hi, lo:hi])
     C = sp.csr_matrix(line.C[lo:hi, lo:hi]) + sp.diags(zone)
     T = _T(cond)
