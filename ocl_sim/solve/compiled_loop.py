@@ -25,12 +25,34 @@ from numpy.typing import NDArray
 from ocl_sim.solve.recording import Recorder
 from ocl_sim.solve.step_state import StepConstants, StepState
 
-__all__ = ["CompiledLoop"]
+__all__ = ["CompiledLoop", "record_map"]
 
 _NO_ROWS = np.zeros(0)
 _NO_EXTRA = np.zeros((0, 0))
 _NO_INT = np.zeros(0, dtype=np.intp)
-_NO_MAP = (_NO_INT, _NO_INT, _NO_INT, _NO_INT, _NO_ROWS)  # the window's DOFs are [lo, hi)
+_NO_MAP = (_NO_INT,) * 6 + (_NO_ROWS,)  # no window: the steps record from their own vector
+
+
+def record_map(read: NDArray[np.intp], lo: int, hi: int, reduction=None) -> tuple:
+    """What the compiled steps of the window ``[lo, hi)`` copy into the line's vector the
+    recorder reads, each step: of the solver indices ``read`` it reads
+    (:meth:`~ocl_sim.solve.recording.Recorder.read_indices`) those in the window, from their
+    place in the window's vector, and the contact points' elements (local: ``lmap`` of a
+    condensed window's :class:`~ocl_sim.solve.window_condensed.Reduction`, else minus
+    ``lo``); a condensed DOF read from its static response. Not the whole window: the
+    recorder reads 1 606 of annexA_id2's 26 806 solver indices (the section's nodes and
+    dropper ends, the supports), a window holds 12 000 to 19 000 of them.
+
+    ``(line indices, their local ones, lmap, condensed rows, their X's indptr, indices,
+    data)``; ``lmap`` empty for a window not condensed.
+    """
+    read = np.asarray(read, dtype=np.intp)
+    inside = read[(read >= lo) & (read < hi)]
+    if reduction is None:
+        return (inside, inside - lo, _NO_INT, _NO_INT, _NO_INT, _NO_INT, _NO_ROWS)
+    local = reduction.lmap[inside]
+    kept = local < reduction.keep.size
+    return (inside[kept], local[kept], reduction.lmap.astype(np.intp), *reduction.compiled_arrays())
 
 
 class CompiledLoop:
@@ -82,13 +104,13 @@ class CompiledLoop:
         front_m: float = np.inf,
         u_rec: NDArray[np.float64] | None = None,
         lo_rec: int = 0,
-        reduction=None,
+        rmap: tuple | None = None,
     ) -> tuple[int, int]:
         """Steps ``i0 … i1 − 1`` from the state ``s`` (updated in place to the last step
         taken); ``lead``/``front_m``: stop before the first step whose leading contact point is
         beyond ``front_m`` (the window's move); ``u_rec``: the whole line's vector the recorder
-        reads, the window's part at ``lo_rec`` (or, for a condensed window, where its
-        :class:`~ocl_sim.solve.window_condensed.Reduction` says). Returns the first step not
+        reads, the window's part at ``lo_rec``, what it reads copied as :func:`record_map`
+        ``rmap`` says. Returns the first step not
         taken and the status of the small system there (0 where the chunk ended or the window
         must move)."""
         c, cs = self.c, self.cs
@@ -111,7 +133,7 @@ class CompiledLoop:
                 (self.act, self.slk, self.act_keep, self.slk_keep), self.extra, *c.rest,
                 c.cache.store, c.cache.clock, (self.F, self.dz, self.out_dofs, self.out_coef),
                 self.F_keep, _NO_ROWS if u_rec is None else u_rec, lo_rec,
-                _NO_MAP if reduction is None else reduction.compiled_arrays(), first, rest,
+                _NO_MAP if rmap is None else rmap, first, rest,
                 self.rec.packed,
             )  # fmt: skip
         finally:

@@ -10,13 +10,22 @@ the reduced ones from those, without sparse products: the same ``Tᵀ A T`` to r
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 from numpy.typing import NDArray
 
 from ocl_sim.solve.kernel_layout import RowProduct
-from ocl_sim.solve.zone_condensation import Condensed
+from ocl_sim.solve.zone_condensation import Condensed, Runs
 
-__all__ = ["diagonal_update_local", "effective_updates", "reduced_band", "reduced_product"]
+__all__ = [
+    "RunPlaces",
+    "diagonal_update_local",
+    "effective_updates",
+    "reduced_band",
+    "reduced_product",
+    "run_places",
+]
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
@@ -74,71 +83,140 @@ def reduced_band(ab: FloatArray, cond: Condensed, updates) -> FloatArray:
         d_r, c_r, v_r = (np.concatenate(x) for x in zip(*runs_, strict=True))
         kd_r = max(kd_r, int(d_r.max(initial=0)))
     out = np.zeros((kd_r + 1, cond.keep.size), order="F")
-    out[: kd + 1, red[plain]] = ab[:, plain]
+    out.T[red[plain], : kd + 1] = np.take(ab.T, plain, axis=0)  # rows of .T: contiguous
     out[d_f, c_f] = v_f
     if runs_:
         np.add.at(out, (d_r, c_r), v_r)
     return out
 
 
-def _free_place(
-    cols: IntArray, dM: FloatArray, dC: FloatArray, rows: IntArray, col: IntArray, keep: IntArray
-):
-    """Give each of ``rows`` (reduced; ``keep`` their local DOFs) the column ``col`` in a
-    padding place (the row's own column with zero coefficients, after its diagonal's)."""
-    own = cols[rows] == keep[rows][:, None]
-    pad = own & (dM[rows] == 0.0) & (dC[rows] == 0.0)
-    pad[np.arange(rows.size), own.argmax(axis=1)] = False  # the diagonal itself
-    if not pad.any(axis=1).all():
-        raise ValueError("a master's row has no place left for its condensed coupling")
-    cols[rows, pad.argmax(axis=1)] = col
+#: Per master ``m`` of a run (``w, θ`` before it, ``w, θ`` after it): its own node's two DOFs
+#: and the other master node's.
+_OWN = np.array([[0, 1], [0, 1], [2, 3], [2, 3]])
+_OTHER = _OWN[::-1]
 
 
-def reduced_product(prod: RowProduct, cond: Condensed, updates) -> RowProduct:
-    """The condensed window's ``[Tᵀ M T  Tᵀ C T]`` row by row, from the window's own rows
-    ``prod`` (its zones' damping in ``C``) and the runs' :func:`effective_updates`.
+@dataclass(frozen=True)
+class RunPlaces:
+    """Where each run's condensation writes in its masters' rows of the line's row product.
+
+    Attributes
+    ----------
+    product
+        The line's ``[M C]`` rows (:class:`~ocl_sim.solve.kernel_layout.RowProduct`), with a
+        place for each master's coupling to its own node's other DOF where the line's row had
+        none (the ``w``–``θ`` term of a node between two equal elements is an exact zero, not
+        stored): a padding place (the row's own column, zero coefficients) takes that column,
+        zero coefficients still, so the product is the same.
+    near, own
+        Per group of :class:`~ocl_sim.solve.zone_condensation.Runs`, shape ``(r, 4, 2)``: in
+        the row of the run's master ``m``, the places of the ``w``, ``θ`` of the run's node next
+        to that master (the run's other master takes them) and of the master's own node.
+    """
+
+    product: RowProduct
+    near: tuple[IntArray, ...]
+    own: tuple[IntArray, ...]
+
+
+def run_places(product: RowProduct, runs: Runs) -> RunPlaces:
+    """The :class:`RunPlaces` of the line's ``runs`` in its row ``product`` (once per run:
+    they do not depend on the window)."""
+    cols = product.cols.astype(np.intp)
+    zero = (product.dM == 0.0) & (product.dC == 0.0)
+    diag = product._diagonal_places
+    groups = list(zip(runs.slaves, runs.masters, strict=True))
+    rows = np.concatenate([np.repeat(M, 2, axis=1).ravel() for _, M in groups] or [[]])
+    own = np.concatenate([M[:, _OWN].ravel() for _, M in groups] or [[]]).astype(np.intp)
+    rows = rows.astype(np.intp)
+    while True:  # a padding place for each (row, column) not stored, one row at a time
+        missing = ~(cols[rows] == own[:, None]).any(axis=1)
+        if not missing.any():
+            break
+        need, first = np.unique(rows[missing], return_index=True)
+        pad = (cols[need] == need[:, None]) & zero[need]
+        pad[np.arange(need.size), diag[need]] = False
+        if not pad.any(axis=1).all():
+            raise ValueError("a master's row has no place left for its condensed coupling")
+        cols[need, pad.argmax(axis=1)] = own[missing][first]
+    near_all, own_all = [], []
+    for S, M in groups:
+        row = np.repeat(M[:, :, None], 2, axis=2)  # (r, 4, 2)
+        nodes = np.concatenate(
+            [np.repeat(S[:, None, :2], 2, 1), np.repeat(S[:, None, -2:], 2, 1)], 1
+        )
+        near_all.append(_place(cols, row, nodes, exactly_one=True))
+        own_all.append(np.where(M[:, _OWN] == row, diag[row], _place(cols, row, M[:, _OWN])))
+    padded = RowProduct.__new__(RowProduct)
+    padded.n, padded.k, padded.dM, padded.dC = product.n, product.k, product.dM, product.dC
+    padded.cols = cols.astype(np.uint32)
+    padded._diagonal_places, padded._reach = diag, product._reach
+    return RunPlaces(padded, tuple(near_all), tuple(own_all))
+
+
+def _place(cols: IntArray, row: IntArray, col: IntArray, exactly_one: bool = False) -> IntArray:
+    """The place of column ``col`` in each row ``row`` (same shapes) of ``cols``."""
+    hit = cols[row.ravel()] == col.ravel()[:, None]
+    count = hit.sum(axis=1)
+    if (count == 0).any() or (exactly_one and (count != 1).any()):
+        raise ValueError("a master's row does not hold its run's nearest node")
+    return hit.argmax(axis=1).reshape(row.shape)
+
+
+def _kept_rows(product: RowProduct, lo: int, hi: int, zone: FloatArray, keep: IntArray):
+    """The rows ``lo + keep`` of ``product`` cut to the window ``[lo, hi)`` as
+    :meth:`RowProduct.rows <ocl_sim.solve.kernel_layout.RowProduct.rows>` cuts them (a term
+    beyond the window an exact zero on the row's own column, ``zone`` added to ``C``'s
+    diagonal), without the condensed rows: ``(cols, dM, dC, diagonal places)``, the columns
+    local and ``np.intp``."""
+    at = lo + keep
+    cols = np.take(product.cols, at, axis=0).astype(np.intp)  # take: 5 × faster than [at]
+    dM, dC = np.take(product.dM, at, axis=0), np.take(product.dC, at, axis=0)
+    n, reach = hi - lo, product.reach()
+    edge = np.flatnonzero((keep < reach) | (keep >= n - reach))
+    if edge.size:
+        outside = (cols[edge] < lo) | (cols[edge] >= hi)
+        own = np.broadcast_to(at[edge][:, None], outside.shape)
+        cols[edge] = np.where(outside, own, cols[edge])
+        dM[edge] = np.where(outside, 0.0, dM[edge])
+        dC[edge] = np.where(outside, 0.0, dC[edge])
+    diag = product._diagonal_places[at]
+    if np.any(diag < 0):
+        raise ValueError("a row of the window has no diagonal entry")
+    if np.any(zone):
+        r = np.arange(keep.size)
+        dC[r, diag] = dC[r, diag] + zone[keep]
+    cols -= lo
+    return cols, dM, dC, diag
+
+
+def reduced_product(
+    places: RunPlaces, lo: int, hi: int, zone: FloatArray, cond: Condensed, updates
+) -> RowProduct:
+    """The condensed window ``[lo, hi)``'s ``[Tᵀ M T  Tᵀ C T]`` row by row, from the line's
+    rows and :class:`RunPlaces` ``places``, the zones' damping ``zone`` (``σ m`` on the
+    window's DOFs, added to ``C``) and the runs' :func:`effective_updates`.
 
     A run's masters keep their rows' ``k`` places: the two places of each master row that held
-    the run's nearest node (its ``w`` and ``θ``) take the run's other master instead, and the
-    master's own places add the run's update (a padding place taking the master's other DOF
-    where the line's row had no entry for it: the ``w``–``θ`` term of a node between two
-    equal elements is an exact zero).
+    the run's nearest node (its ``w`` and ``θ``) take the run's other master instead, with that
+    coupling of the run's update, and the master's own places add the rest of the update.
     """
     red, keep = cond.reduced, cond.keep
-    cols = prod.cols[keep].astype(np.intp)  # (kept rows, k): local columns until the end
-    dM, dC = prod.dM[keep], prod.dC[keep]
-    for S, Mst, (UM, UC, _) in zip(cond.slaves, cond.masters, updates, strict=True):
-        r = np.repeat(np.arange(S.shape[0]), 2)  # the run of each master row
-        a = np.tile(np.arange(2), S.shape[0])  # the row's DOF of its node: w, θ
-        for side, near, other in ((0, S[:, 0:2], Mst[:, 2:4]), (2, S[:, -2:], Mst[:, 0:2])):
-            own = Mst[:, side : side + 2]
-            rows = red[own.ravel()]  # a joint of two wires may bound two runs on one side
-            for b in range(2):  # the run's nearest node's w, θ → the other master's
-                hit = cols[rows] == near[r, b][:, None]
-                if not (hit.sum(axis=1) == 1).all():
-                    raise ValueError("a master's row does not hold its run's nearest node")
-                place = hit.argmax(axis=1)
-                cols[rows, place] = other[r, b]
-                dM[rows, place] = UM[r, side + a, 2 - side + b]
-                dC[rows, place] = UC[r, side + a, 2 - side + b]
-            for b in range(2):  # the master's own w, θ
-                hit = cols[rows] == own[r, b][:, None]  # its own column may pad the row too
-                missing = ~hit.any(axis=1)
-                if missing.any():  # an exact zero of the line (w–θ of one node) not stored
-                    # (a row twice in ``rows`` misses the same column: give it one place)
-                    need, first = np.unique(rows[missing], return_index=True)
-                    _free_place(cols, dM, dC, need, own[r[missing], b][first], keep)
-                    hit = cols[rows] == own[r, b][:, None]
-                place = hit.argmax(axis=1)
-                np.add.at(dM, (rows, place), UM[r, side + a, side + b])
-                np.add.at(dC, (rows, place), UC[r, side + a, side + b])
+    cols, dM, dC, diag = _kept_rows(places.product, lo, hi, zone, keep)
+    m = np.arange(4)[:, None]
+    for (g, picked), Mst, (UM, UC, _) in zip(cond.picked, cond.masters, updates, strict=True):
+        row = np.repeat(red[Mst][:, :, None], 2, axis=2)  # (r, 4, 2)
+        near, own = places.near[g][picked], places.own[g][picked]
+        cols[row, near] = Mst[:, _OTHER]
+        dM[row, near] = UM[:, m, _OTHER]
+        dC[row, near] = UC[:, m, _OTHER]
+        np.add.at(dM, (row, own), UM[:, m, _OWN])  # a master may bound two runs
+        np.add.at(dC, (row, own), UC[:, m, _OWN])
     cols = red[cols]
     if (cols < 0).any():
         raise ValueError("a kept row still refers to a condensed DOF")
     out = RowProduct.__new__(RowProduct)
-    out.n, out.k = keep.size, prod.k
+    out.n, out.k = keep.size, places.product.k
     out.cols, out.dM, out.dC = cols.astype(np.uint32), dM, dC
-    diagonal = cols == np.arange(keep.size)[:, None]
-    out._diagonal_places = np.where(diagonal.any(axis=1), diagonal.argmax(axis=1), -1)
-    out._reach = None
+    out._diagonal_places, out._reach = diag, None  # the diagonal keeps its place
     return out

@@ -71,7 +71,7 @@ def steps(i0, i1, kern, prod, b0, b1, ground, u_rest, lead, front, state, sets, 
     act, slk, act_keep, slk_keep = sets
     F, dz, out_dofs, out_coef = outs
     r0, r1, r2, r3, r4 = rec
-    m_dofs, m_rows, m_ptr, m_col, m_val = rmap
+    m_line, m_loc, m_lmap, m_rows, m_ptr, m_col, m_val = rmap
     no_extra = np.zeros(0)
     iters = 0
     n_out = 0
@@ -117,18 +117,21 @@ def steps(i0, i1, kern, prod, b0, b1, ground, u_rest, lead, front, state, sets, 
             if slk[d]:
                 n_slack += 1
         lv = live_first if i == i0 else live
-        if u_rec.size:
-            if m_dofs.size:  # a condensed window: its DOFs, and the condensed ones read
-                for r in range(n):
-                    u_rec[m_dofs[r]] = ue[r]
-                for t in range(m_rows.size):
-                    acc = 0.0
-                    for q in range(m_ptr[t], m_ptr[t + 1]):
-                        acc += m_val[q] * ue[m_col[q]]
-                    u_rec[m_rows[t]] = acc
-            else:
-                for r in range(n):
-                    u_rec[lo_rec + r] = ue[r]
+        if u_rec.size:  # the line's entries the recorder reads, from the window's
+            for t in range(m_line.size):
+                u_rec[m_line[t]] = ue[m_loc[t]]
+            for t in range(m_rows.size):  # condensed DOFs read: their static response
+                acc = 0.0
+                for q in range(m_ptr[t], m_ptr[t + 1]):
+                    acc += m_val[q] * ue[m_col[q]]
+                u_rec[m_rows[t]] = acc
+            t_dofs = r0[5]
+            for q in range(t_dofs.shape[1]):  # the contact points' elements this step
+                for j in range(t_dofs.shape[2]):
+                    d = t_dofs[i, q, j]
+                    loc = m_lmap[d] if m_lmap.size else d - lo_rec
+                    if 0 <= loc < n:
+                        u_rec[d] = ue[loc]
             record_step(i, u_rec, F, z, n_slack, lv, r0, r1, r2, r3, r4)
         else:
             record_step(i, ue, F, z, n_slack, lv, r0, r1, r2, r3, r4)

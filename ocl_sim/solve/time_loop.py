@@ -18,7 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ocl_sim.errors import SolverError
-from ocl_sim.solve.compiled_loop import CompiledLoop
+from ocl_sim.solve.compiled_loop import CompiledLoop, record_map
 from ocl_sim.solve.recording import Recorder
 from ocl_sim.solve.step_state import StepConstants, StepState
 from ocl_sim.solve.stepper import advance
@@ -92,6 +92,8 @@ def window_loop(
     lo = run.window.lo
     rec.section.moving_part(lo, run.window.hi)
     fast = CompiledLoop.build(run.window.const, rec)
+    read = rec.read_indices()
+    rmap = record_map(read, lo, run.window.hi, run.window.reduction)
     lead_all = np.asarray(lead)
     i = 1
     while i <= n_steps:
@@ -103,9 +105,10 @@ def window_loop(
             lo = win.lo
             rec.section.moving_part(win.lo, win.hi)
             fast = CompiledLoop.build(win.const, rec)
+            rmap = record_map(read, win.lo, win.hi, win.reduction)
         if fast is not None:  # compiled up to a checkpoint, a move or a step that needs Python
             end = min(n_steps, -(-i // report_every) * report_every)
-            i, status = fast.run(s, i, end + 1, lead_all, win.front_m, u_rec, win.lo, win.reduction)
+            i, status = fast.run(s, i, end + 1, lead_all, win.front_m, u_rec, win.lo, rmap)
             if i > end:
                 if end % report_every == 0:
                     _checkpoint(s, t[end], end / n_steps, progress)

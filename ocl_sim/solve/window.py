@@ -49,6 +49,7 @@ from numpy.typing import NDArray
 
 from ocl_sim.solve import zone_condensation
 from ocl_sim.solve.banded import BandedCholesky, ColumnCache
+from ocl_sim.solve.condensed_blocks import run_places
 from ocl_sim.solve.contact import ContactTrack
 from ocl_sim.solve.line_system import (
     LineSystem,
@@ -219,10 +220,11 @@ class WindowRun:
         self.recorded = np.zeros(line.n + 1, dtype=bool)  # what the recorder reads
         if recorded is not None:
             self.recorded[recorded] = True
-        self.runs = self.updates = None
+        self.runs = self.updates = self.places = None
         if ws.condense_every > 1 and self.blocks is not None:  # zones condensed deep inside
             self.runs = zone_condensation.runs(line, ws.condense_every)
             self.updates = zone_condensation.line_updates(line, self.runs)
+            self.places = run_places(self.blocks.product, self.runs)
         self.factorise_s = 0.0
         self.columns_computed = 0
         self.iterations = 0
@@ -277,7 +279,7 @@ class WindowRun:
             ws = self.ws
             deep = ws.condense_from**2 * ws.sponge_damping_per_s
             reduced = condensed_system(
-                self.line, blocks, self.runs, self.updates, lo, hi, sigma, zone, deep,
+                self.line, blocks, self.runs, self.updates, self.places, lo, hi, sigma, zone, deep,
                 self.recorded,
             )  # fmt: skip
         if reduced is not None:

@@ -29,7 +29,12 @@ import scipy.sparse as sp
 from numpy.typing import NDArray
 
 from ocl_sim.solve import zone_condensation as zc
-from ocl_sim.solve.condensed_blocks import effective_updates, reduced_band, reduced_product
+from ocl_sim.solve.condensed_blocks import (
+    RunPlaces,
+    effective_updates,
+    reduced_band,
+    reduced_product,
+)
 from ocl_sim.solve.kernel_layout import RowProduct, lower_level
 from ocl_sim.solve.line_system import LineSystem
 
@@ -86,12 +91,11 @@ class Reduction:
         if self.rec_rows.size:
             u_rec[self.rec_rows] = self.rec_X @ ur
 
-    def compiled_arrays(self) -> tuple[IntArray, IntArray, IntArray, IntArray, FloatArray]:
-        """``(dofs, rec_rows, rec_X.indptr, rec_X.indices, rec_X.data)`` for the compiled
-        steps (:mod:`ocl_sim.solve.kernel_source`)."""
+    def compiled_arrays(self) -> tuple[IntArray, IntArray, IntArray, FloatArray]:
+        """``(rec_rows, rec_X.indptr, rec_X.indices, rec_X.data)`` for the compiled steps
+        (:func:`~ocl_sim.solve.compiled_loop.record_map`)."""
         X = self.rec_X
         return (
-            self.dofs.astype(np.intp),
             self.rec_rows.astype(np.intp),
             X.indptr.astype(np.intp),
             X.indices.astype(np.intp),
@@ -104,6 +108,7 @@ def condensed_system(
     blocks,
     runs: zc.Runs,
     updates,
+    places: RunPlaces,
     lo: int,
     hi: int,
     sigma: FloatArray,
@@ -117,6 +122,8 @@ def condensed_system(
 
     ``blocks`` is the line's :class:`~ocl_sim.solve.window_blocks.LineBlocks`, ``runs`` and
     ``updates`` the line's runs and their updates (:func:`zc.runs`, :func:`zc.line_updates`),
+    ``places`` where they write in the line's rows
+    (:func:`~ocl_sim.solve.condensed_blocks.run_places`),
     ``sigma`` and ``zone`` the zones' damping rate and ``σ m`` on the window's DOFs,
     ``recorded`` whether the recorder reads each solver index.
     """
@@ -129,7 +136,7 @@ def condensed_system(
     if band.shape[0] < ab.shape[0]:  # the window's own half-bandwidth: the same kernels
         band = np.vstack([band, np.zeros((ab.shape[0] - band.shape[0], band.shape[1]))])
         band = np.asfortranarray(band)
-    product = reduced_product(blocks.window_product(lo, hi, zone), cond, ups)
+    product = reduced_product(places, lo, hi, zone, cond, ups)
     X, slaves = _slave_rows(cond)
     rec = slaves[recorded[lo + slaves]]
     n = cond.keep.size

@@ -40,6 +40,7 @@ loads on the kept DOFs the reduced stiffness gives the full system's displacemen
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 import scipy.sparse as sp
@@ -234,6 +235,9 @@ class Condensed:
         The window's DOFs that stay (ascending, local): its reduced numbering.
     n
         The window's DOFs before condensation.
+    picked
+        Per group, ``(g, i)``: its runs are the runs ``i`` of the line's group ``g``
+        (:class:`Runs`).
     """
 
     slaves: tuple[IntArray, ...]
@@ -242,10 +246,11 @@ class Condensed:
     updates: tuple[tuple[FloatArray, FloatArray, FloatArray], ...]
     keep: IntArray
     n: int
+    picked: tuple[tuple[int, IntArray], ...] = ()
 
-    @property
+    @cached_property
     def reduced(self) -> IntArray:
-        """Reduced index of each local DOF (−1 where condensed)."""
+        """Reduced index of each local DOF (−1 where condensed; computed once)."""
         red = np.full(self.n, -1, dtype=np.intp)
         red[self.keep] = np.arange(self.keep.size)
         return red
@@ -268,9 +273,10 @@ def condense(
     """The runs wholly inside ``[lo, hi)`` (their masters too) whose DOFs are all ``where``
     (local; e.g. deep in an absorbing zone)."""
     n = hi - lo
-    slaves, masters, Xs, ups = [], [], [], []
+    slaves, masters, Xs, ups, picked = [], [], [], [], []
     condensed = np.zeros(n, dtype=bool)
-    for S, Mst, X, U in zip(runs_.slaves, runs_.masters, runs_.X, updates, strict=True):
+    groups = zip(runs_.slaves, runs_.masters, runs_.X, updates, strict=True)
+    for g, (S, Mst, X, U) in enumerate(groups):
         inside = ((S >= lo) & (S < hi)).all(axis=1) & ((Mst >= lo) & (Mst < hi)).all(axis=1)
         ok = inside.copy()
         ok[inside] = where[S[inside] - lo].all(axis=1)
@@ -279,6 +285,7 @@ def condense(
             masters.append(Mst[ok] - lo)
             Xs.append(X[ok])
             ups.append(tuple(u[ok] for u in U))
+            picked.append((g, np.flatnonzero(ok)))
             condensed[S[ok].ravel() - lo] = True
     keep = np.flatnonzero(~condensed)
-    return Condensed(tuple(slaves), tuple(masters), tuple(Xs), tuple(ups), keep, n)
+    return Condensed(tuple(slaves), tuple(masters), tuple(Xs), tuple(ups), keep, n, tuple(picked))

@@ -15,6 +15,7 @@ from ocl_sim.solve.condensed_blocks import (
     effective_updates,
     reduced_band,
     reduced_product,
+    run_places,
 )
 from ocl_sim.solve.equilibrium import solve_equilibrium
 from ocl_sim.solve.line_system import LineSystem
@@ -167,7 +168,8 @@ def test_a_windows_reduced_rows_are_its_condensed_product(window_case):
     """On the stitched line a joint of two wires bounds runs of both: the rows add both."""
     line, _, blocks, lo, hi, zone, cond = window_case
     ups = effective_updates(cond, zone, blocks.coef)
-    prod = reduced_product(blocks.window_product(lo, hi, zone), cond, ups)
+    places = run_places(blocks.product, zc.runs(line, 4))
+    prod = reduced_product(places, lo, hi, zone, cond, ups)
     M = sp.csr_matrix(line.M[lo:hi, lo:hi])
     C = sp.csr_matrix(line.C[lo:hi, lo:hi]) + sp.diags(zone)
     T = _T(cond)
