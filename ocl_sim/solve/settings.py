@@ -62,7 +62,7 @@ class WindowSettings:
     sponge_m: float = 600.0
     sponge_damping_per_s: float = 3.3
     chunk_m: float = 50.0
-    condense_every: int = 1
+    condense_every: int = 4
     condense_from: float = 0.3
 
     def __post_init__(self) -> None:

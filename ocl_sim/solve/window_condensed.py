@@ -6,9 +6,10 @@ Two thirds of a window are its absorbing zones, and what they absorb is long wav
 zone the 0.5-m mesh is not needed. Condensing the bare wire nodes there onto every
 ``condense_every``-th node (:mod:`ocl_sim.solve.zone_condensation`) leaves a quarter fewer
 unknowns per step at the same accuracy on the seven validation cases (docs/benchmarks.md
-"Condensed absorbing zones", docs/dynamic.md "The window method"). Off by default
-(``condense_every`` 1): a step costs a fifth less, but the moves' condensation (≈ 7 ms each
-on annexA_id2) takes that back on a passage of the Annex A lines, measured.
+"Condensed absorbing zones", docs/dynamic.md "The window method"). On by default
+(``condense_every`` 4): a step costs a fifth less; a move's condensation, a few ms, is built
+from the line's runs and where they write (:class:`~ocl_sim.solve.condensed_blocks.RunPlaces`,
+once per run), so that it costs less than the steps save.
 
 What
 ----

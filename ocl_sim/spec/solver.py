@@ -30,10 +30,11 @@ class WindowSpec(StrictModel):
     depth into the absorbing zone)."""
     chunk_m: PositiveFloat = 50.0
     """Distance the window moves at a time [m]."""
-    condense_every: Annotated[int, Field(ge=1)] = 1
+    condense_every: Annotated[int, Field(ge=1)] = 4
     """Deep in the absorbing zones, keep every n-th bare wire node (no dropper, support or
-    clamp on it) and condense the others statically onto them; 1 (the default): none. 4 was
-    measured as accurate on the seven validation cases (docs/dynamic.md)."""
+    clamp on it) and condense the others statically onto them; 1: none. The default, 4, was
+    measured as accurate on the seven validation cases, and a passage faster with it
+    (docs/dynamic.md "The window method")."""
     condense_from: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.3
     """Depth into an absorbing zone (0 its inner edge, 1 the window's end) from which it is
     condensed."""
