@@ -61,7 +61,7 @@ class WindowSettings:
     behind_m: float = 200.0
     sponge_m: float = 600.0
     sponge_damping_per_s: float = 3.3
-    chunk_m: float = 50.0
+    chunk_m: float = 100.0
     condense_every: int = 4
     condense_from: float = 0.3
 

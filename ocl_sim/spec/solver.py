@@ -28,7 +28,7 @@ class WindowSpec(StrictModel):
     sponge_damping_per_s: NonNegativeFloat = 3.3
     """Mass-proportional damping at the window's ends [1/s] (growing with the square of the
     depth into the absorbing zone)."""
-    chunk_m: PositiveFloat = 50.0
+    chunk_m: PositiveFloat = 100.0
     """Distance the window moves at a time [m]."""
     condense_every: Annotated[int, Field(ge=1)] = 4
     """Deep in the absorbing zones, keep every n-th bare wire node (no dropper, support or
