@@ -110,10 +110,12 @@ class CompiledLoop:
         taken); ``lead``/``front_m``: stop before the first step whose leading contact point is
         beyond ``front_m`` (the window's move); ``u_rec``: the whole line's vector the recorder
         reads, the window's part at ``lo_rec``, what it reads copied as :func:`record_map`
-        ``rmap`` says. Returns the first step not
+        ``rmap`` says (None: the whole window's part). Returns the first step not
         taken and the status of the small system there (0 where the chunk ended or the window
         must move)."""
         c, cs = self.c, self.cs
+        if u_rec is not None and rmap is None:  # no map given: the whole window copied
+            rmap = record_map(np.arange(lo_rec, lo_rec + c.n), lo_rec, lo_rec + c.n)
         self.z[:] = s.z
         self.za[:] = s.za
         self.act[:] = s.active
