@@ -163,33 +163,6 @@ def _place(cols: IntArray, row: IntArray, col: IntArray, exactly_one: bool = Fal
     return hit.argmax(axis=1).reshape(row.shape)
 
 
-def _kept_rows(product: RowProduct, lo: int, hi: int, zone: FloatArray, keep: IntArray):
-    """The rows ``lo + keep`` of ``product`` cut to the window ``[lo, hi)`` as
-    :meth:`RowProduct.rows <ocl_sim.solve.kernel_layout.RowProduct.rows>` cuts them (a term
-    beyond the window an exact zero on the row's own column, ``zone`` added to ``C``'s
-    diagonal), without the condensed rows: ``(cols, dM, dC, diagonal places)``, the columns
-    local and ``np.intp``."""
-    at = lo + keep
-    cols = np.take(product.cols, at, axis=0).astype(np.intp)  # take: 5 × faster than [at]
-    dM, dC = np.take(product.dM, at, axis=0), np.take(product.dC, at, axis=0)
-    n, reach = hi - lo, product.reach()
-    edge = np.flatnonzero((keep < reach) | (keep >= n - reach))
-    if edge.size:
-        outside = (cols[edge] < lo) | (cols[edge] >= hi)
-        own = np.broadcast_to(at[edge][:, None], outside.shape)
-        cols[edge] = np.where(outside, own, cols[edge])
-        dM[edge] = np.where(outside, 0.0, dM[edge])
-        dC[edge] = np.where(outside, 0.0, dC[edge])
-    diag = product._diagonal_places[at]
-    if np.any(diag < 0):
-        raise ValueError("a row of the window has no diagonal entry")
-    if np.any(zone):
-        r = np.arange(keep.size)
-        dC[r, diag] = dC[r, diag] + zone[keep]
-    cols -= lo
-    return cols, dM, dC, diag
-
-
 def reduced_product(
     places: RunPlaces, lo: int, hi: int, zone: FloatArray, cond: Condensed, updates
 ) -> RowProduct:
@@ -202,7 +175,8 @@ def reduced_product(
     coupling of the run's update, and the master's own places add the rest of the update.
     """
     red, keep = cond.reduced, cond.keep
-    cols, dM, dC, diag = _kept_rows(places.product, lo, hi, zone, keep)
+    kept = places.product.rows(lo, hi, zone if np.any(zone) else None, keep)
+    cols, dM, dC = kept.cols.astype(np.intp), kept.dM, kept.dC  # columns: the window's
     m = np.arange(4)[:, None]
     for (g, picked), Mst, (UM, UC, _) in zip(cond.picked, cond.masters, updates, strict=True):
         row = np.repeat(red[Mst][:, :, None], 2, axis=2)  # (r, 4, 2)
@@ -218,5 +192,5 @@ def reduced_product(
     out = RowProduct.__new__(RowProduct)
     out.n, out.k = keep.size, places.product.k
     out.cols, out.dM, out.dC = cols.astype(np.uint32), dM, dC
-    out._diagonal_places, out._reach = diag, None  # the diagonal keeps its place
+    out._diagonal_places, out._reach = kept._diagonal_places, None  # it keeps its place
     return out

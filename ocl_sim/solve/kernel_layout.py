@@ -203,7 +203,13 @@ class RowProduct:
         """Whether kernels are generated for rows this long."""
         return self.k <= self.MAX_ENTRIES
 
-    def rows(self, lo: int, hi: int, diagonal_C: FloatArray | None = None) -> RowProduct:
+    def rows(
+        self,
+        lo: int,
+        hi: int,
+        diagonal_C: FloatArray | None = None,
+        keep: NDArray[np.intp] | None = None,
+    ) -> RowProduct:
         """The product of the diagonal block ``[lo, hi)`` of ``M`` and ``C`` (a window of the
         line, :mod:`ocl_sim.solve.window`), with ``diagonal_C`` added to ``C``'s diagonal there.
 
@@ -211,28 +217,37 @@ class RowProduct:
         an exact zero on the row's own column, so that each row's sum adds the block's terms in
         the same order, and exact zeros between them — the same numbers to the bit as the
         product of the block's own ``[M C]`` (its entries ``C_ii + diagonal_C_i`` included).
+        ``keep``: only these rows of the block (local, ascending: the kept DOFs of a condensed
+        window, :mod:`ocl_sim.solve.condensed_blocks`), their columns still the block's.
         """
-        cols = self.cols[lo:hi].copy()
-        dM, dC = self.dM[lo:hi].copy(), self.dC[lo:hi].copy()
-        # only rows within the band's width of the block's ends reach outside it
         n, reach = hi - lo, self.reach()
-        edge = np.unique(np.r_[np.arange(min(reach, n)), np.arange(max(n - reach, 0), n)])
+        if keep is None:
+            at = np.arange(lo, hi)
+            cols = self.cols[lo:hi].copy()
+            dM, dC = self.dM[lo:hi].copy(), self.dC[lo:hi].copy()
+            # only rows within the band's width of the block's ends reach outside it
+            edge = np.unique(np.r_[np.arange(min(reach, n)), np.arange(max(n - reach, 0), n)])
+        else:
+            at = lo + keep  # np.take: five times faster than fancy indexing here
+            cols = np.take(self.cols, at, axis=0)
+            dM, dC = np.take(self.dM, at, axis=0), np.take(self.dC, at, axis=0)
+            edge = np.flatnonzero((keep < reach) | (keep >= n - reach))
         if edge.size:
             outside = (cols[edge] < lo) | (cols[edge] >= hi)
-            own = np.broadcast_to((edge + lo).astype(np.uint32)[:, None], outside.shape)
+            own = np.broadcast_to(at[edge].astype(np.uint32)[:, None], outside.shape)
             cols[edge] = np.where(outside, own, cols[edge])
             dM[edge] = np.where(outside, 0.0, dM[edge])
             dC[edge] = np.where(outside, 0.0, dC[edge])
+        places = self._diagonal_places[lo:hi] if keep is None else self._diagonal_places[at]
         if diagonal_C is not None:
-            r = np.arange(hi - lo)
-            at = self._diagonal_places[lo:hi]
-            if np.any(at < 0):
+            r = np.arange(at.size)
+            if np.any(places < 0):
                 raise ValueError("a row of the block has no diagonal entry")
-            dC[r, at] = dC[r, at] + diagonal_C
+            dC[r, places] = dC[r, places] + (diagonal_C if keep is None else diagonal_C[keep])
         cols -= np.uint32(lo)
         out = RowProduct.__new__(RowProduct)
-        out.n, out.k, out.cols, out.dM, out.dC = hi - lo, self.k, cols, dM, dC
-        out._diagonal_places, out._reach = self._diagonal_places[lo:hi], None
+        out.n, out.k, out.cols, out.dM, out.dC = at.size, self.k, cols, dM, dC
+        out._diagonal_places, out._reach = places, None
         return out
 
     def reach(self) -> int:
