@@ -76,7 +76,11 @@ class CompiledLoop:
         else:
             h, m = cs.half, cs.margin
             self.split, self.kern = True, (cs.parts[0].args, cs.parts[1].args, h - m, h, m, n)
-        self.prod = (prod.cols, prod.dM, prod.dC)
+        self.prod = (prod.cols, prod.mc)
+        # the predictor's vectors in pairs (pM_j, pC_j) for the kernels (kernel_lanes), the
+        # steps' recurrence writing them in place through the two strided views
+        self.pmc = np.zeros((n, 2))
+        self.pM, self.pC = self.pmc[:, 0], self.pmc[:, 1]
         self.u_rest = _NO_ROWS if c.u_rest is None else c.u_rest
         self.extra = _NO_EXTRA if c.head_extra is None else np.ascontiguousarray(c.head_extra)
         n_q, n_d = c.pair_pant.size, c.aset.R.size
@@ -122,6 +126,8 @@ class CompiledLoop:
         self.slk[:] = False
         self.slk[s.slack] = True
         self.Fp[:] = s.prev_Fp
+        self.pM[:] = s.pM
+        self.pC[:] = s.pC
         first, rest = self.rec.section.live_sets()
         mode, acquired = 0, False
         if self.split:
@@ -131,7 +137,7 @@ class CompiledLoop:
             i, status, iters, n_out, clock = self.mod.steps(
                 i0, i1, (mode, *self.kern), self.prod, s.buffers[0], s.buffers[1], c.ground,
                 self.u_rest, _NO_ROWS if lead is None else lead, front_m,
-                (self.z, s.zv, self.za, s.pM, s.pC, s.v, self.Fp),
+                (self.z, s.zv, self.za, self.pM, self.pC, self.pmc.reshape(-1), s.v, self.Fp),
                 (self.act, self.slk, self.act_keep, self.slk_keep), self.extra, *c.rest,
                 c.cache.store, c.cache.clock, (self.F, self.dz, self.out_dofs, self.out_coef),
                 self.F_keep, _NO_ROWS if u_rec is None else u_rec, lo_rec,
@@ -141,6 +147,8 @@ class CompiledLoop:
         finally:
             if acquired:
                 cs.release()
+        s.pM[:] = self.pM  # the last step's recurrence (untouched where no step was taken)
+        s.pC[:] = self.pC
         c.aset.iterations += iters
         c.cache.clock = clock
         if i > i0:

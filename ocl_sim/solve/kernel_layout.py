@@ -8,6 +8,8 @@ are cut: every cut gives the same numbers.
 
 from __future__ import annotations
 
+from functools import cached_property
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -197,6 +199,17 @@ class RowProduct:
         self.dC = np.zeros(n * k)
         self.dC[flat] = dC
         self.dC = self.dC.reshape(n, k)
+
+    @cached_property
+    def mc(self) -> FloatArray:
+        """The coefficients in pairs ``(M_ij, C_ij)``, row after row, flat (``mc[2 k i + 2 j]``
+        and the next entry: the row's ``j``-th place), as the kernels read them
+        (:func:`~ocl_sim.solve.kernel_lanes.row_sum`); built on first use from :attr:`dM` and
+        :attr:`dC`, which must not change after."""
+        mc = np.empty((self.n, 2 * self.k))
+        mc[:, 0::2] = self.dM
+        mc[:, 1::2] = self.dC
+        return mc.reshape(-1)
 
     @property
     def usable(self) -> bool:

@@ -21,7 +21,9 @@ below ``r`` over the diagonals of its rows; ``x = x̃ / L_rr`` on the way out. W
 each row's ``b_i`` is ``Σ_j M_ij pM_j + Σ_j C_ij pC_j`` over the row of
 :class:`~ocl_sim.solve.kernel_layout.RowProduct`, summed as four partial sums (``M``'s and
 ``C``'s terms, each in two halves, in ascending column): four short chains of multiply-adds
-instead of one of twelve, which bound the forward sweep. The results agree with scipy's product
+instead of one of twelve, which bound the forward sweep; ``M``'s and ``C``'s chains run side by
+side on two-lane vectors (:func:`~ocl_sim.solve.kernel_lanes.row_sum`: the same operations in
+the same order, fewer loads). The results agree with scipy's product
 and LAPACK's ``dpbtrs`` to round-off; the threads and the segments do not change them (the
 same operations on every row, whatever the cut).
 """
@@ -38,6 +40,7 @@ __all__ = ["DEPENDENCIES", "source"]
 #: calls: a hash of their source is written into the generated module, so that numba's cache
 #: of the loop (which does not follow calls into other modules) is renewed when one changes.
 DEPENDENCIES = (
+    "ocl_sim.solve.kernel_lanes",
     "ocl_sim.solve.compiled_rest",
     "ocl_sim.solve.compiled_active_set",
     "ocl_sim.solve.compiled_column",
@@ -66,8 +69,8 @@ def steps(i0, i1, kern, prod, b0, b1, ground, u_rest, lead, front, state, sets, 
     mode, p0, p1, a1, h, m, n = kern
     R0, H0, f0, C0, D0, g0, v0, y0 = p0
     R1, H1, f1, C1, D1, g1, v1, y1 = p1
-    cols, dM, dC = prod
-    z, zv, za, pM, pC, v, Fp_out = state
+    cols, mc = prod
+    z, zv, za, pM, pC, pmc, v, Fp_out = state
     act, slk, act_keep, slk_keep = sets
     F, dz, out_dofs, out_coef = outs
     r0, r1, r2, r3, r4 = rec
@@ -83,13 +86,13 @@ def steps(i0, i1, kern, prod, b0, b1, ground, u_rest, lead, front, state, sets, 
         ue[ground] = 0.0
         out = ue[:n]
         if mode == 0:
-            one(R0, H0, f0, C0, D0, g0, v0, y0, cols, dM, dC, pM, pC, 0, out, 0, 0, n)
+            one(R0, H0, f0, C0, D0, g0, v0, y0, cols, mc, pmc, 0, out, 0, 0, n)
         elif mode == 1:
             two(R0, H0, f0, C0, D0, g0, v0, y0, 0, 0, 0, h, R1, H1, f1, C1, D1, g1, v1, y1,
-                a1, m, h, n - h, cols, dM, dC, pM, pC, out)
+                a1, m, h, n - h, cols, mc, pmc, out)
         else:
-            one(R0, H0, f0, C0, D0, g0, v0, y0, cols, dM, dC, pM, pC, 0, out, 0, 0, h)
-            one(R1, H1, f1, C1, D1, g1, v1, y1, cols, dM, dC, pM, pC, a1, out, m, h, n - h)
+            one(R0, H0, f0, C0, D0, g0, v0, y0, cols, mc, pmc, 0, out, 0, 0, h)
+            one(R1, H1, f1, C1, D1, g1, v1, y1, cols, mc, pmc, a1, out, m, h, n - h)
         for r in range(u_rest.size):
             ue[r] += u_rest[r]
         act_keep[:] = act
@@ -172,17 +175,13 @@ def _sweep_forward(level: int, name: str, k: int) -> str:
     lines = [f"T = {name}[off:]", "z = y[a0:]", "iv = invd[a0:b0]"]
     lines.append("; ".join(f"x{j} = z[KD - {j}]" for j in range(1, level + 1)))
     if k:
-        lines += ["cs = cols[a + a0:]", "ms = dM[a + a0:]", "ns = dC[a + a0:]"]
+        lines += ["cs = cols[a + a0:]", f"mcs = mc[{2 * k} * (a + a0):]"]
     lines += ["for i in range(iv.size):"]
     if k:
-        lines.append("    " + "; ".join(f"c{j} = cs[i, {j}]" for j in range(k)))
-        # four partial sums (M's and C's terms, each in two halves): four short chains
-        half = (k + 1) // 2
-        for name_, arr, vec in (("sm", "ms", "pM"), ("sc", "ns", "pC")):
-            for part_, (a, b) in enumerate(((0, half), (half, k))):
-                terms = " + ".join(f"{arr}[i, {j}] * {vec}[c{j}]" for j in range(a, b))
-                lines.append(f"    {name_}{part_} = {terms or '0.0'}")
-        lines.append("    s = (sm0 + sm1) + (sc0 + sc1)")
+        # four partial sums (M's and C's terms, each in two halves): four short chains, M's
+        # and C's side by side on two lanes (kernel_lanes.row_sum)
+        row = ", ".join(f"cs[i, {j}]" for j in range(k))
+        lines.append(f"    s = row_sum(mcs, {2 * k} * i, pmc, ({row},))")
     rhs = "s" if k else "z[KD + i]"
     lines.append(f"    v = {rhs} * iv[i] - ({far}) - T[i, 0] * x1")
     lines.append("    z[KD + i] = v")
@@ -212,16 +211,16 @@ def _sweep_backward(level: int, name: str, shared: bool = False) -> str:
 def source(kd: int, lo: int, k: int) -> str:
     """The kernels' module for half-bandwidth ``kd``, lower level ``lo`` and product rows of
     ``k`` entries (``k = 0``: the plain substitution of a given right-hand side)."""
-    extra = ", cols, dM, dC, pM, pC, a" if k else ""
+    extra = ", cols, mc, pmc, a" if k else ""
     # with a product, each thread also writes the rows it owns into out[dst : dst + count]
     # from its unknowns y[KD + src :] (in the thread, where the rows are still in its cache)
     copy = ", out, src, dst, count" if k else ""
     part = "Rlo, Rhi, fseg, Clo, Chi, bseg, invd, y"
     p0, p1 = (", ".join(f"{x}{t}" for x in part.split(", ")) for t in "01")
-    tail = ", cols, dM, dC, pM, pC, out" if k else ""
+    tail = ", cols, mc, pmc, out" if k else ""
     two_args = f"{p0}, {'a0, s0, d0, n0, ' if k else ''}{p1}{', a1, s1, d1, n1' if k else ''}{tail}"
-    call0 = p0 + (", cols, dM, dC, pM, pC, a0, out, s0, d0, n0" if k else "")
-    call1 = p1 + (", cols, dM, dC, pM, pC, a1, out, s1, d1, n1" if k else "")
+    call0 = p0 + (", cols, mc, pmc, a0, out, s0, d0, n0" if k else "")
+    call1 = p1 + (", cols, mc, pmc, a1, out, s1, d1, n1" if k else "")
     # the backward sweep leaves x̃ = L_rr x_r (kernel_layout.Part): x = x̃ / L_rr on the way out
     out_copy = (
         "\n    for r in range(count):\n        out[dst + r] = y[KD + src + r] * invd[src + r]"
@@ -232,7 +231,7 @@ def source(kd: int, lo: int, k: int) -> str:
 (generated: ocl_sim.solve.kernel_source)."""
 import numba
 import numpy as np
-
+{"from ocl_sim.solve.kernel_lanes import row_sum" + chr(10) if k else ""}
 KD = {kd}
 
 

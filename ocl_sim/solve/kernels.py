@@ -28,8 +28,10 @@ substitutes on one chain (a static stiffness, whose inverse does not decay, is n
 **The product in the same pass.** In the fast scheme the right-hand side is ``M p_M + C p_C``
 (:mod:`ocl_sim.solve.stepper`); :meth:`CompiledSubstitution.solve_product` forms each row of
 it inside the forward substitution, from the rows of :class:`RowProduct` (as four partial
-sums: short chains): the product is shared by the two threads and the right-hand side is never
-written out and read back. The kernels agree with scipy's product and LAPACK's substitution to
+sums: short chains, ``M``'s and ``C``'s side by side on two-lane vectors,
+:mod:`ocl_sim.solve.kernel_lanes`, from the coefficients and the vectors stored in pairs): the
+product is shared by the two threads and the right-hand side is never written out and read
+back. The kernels agree with scipy's product and LAPACK's substitution to
 round-off; the threads and the segments change no number.
 
 The kernels' source is generated for each ``kd`` (and row length) and compiled on first
@@ -264,7 +266,10 @@ class CompiledSubstitution:
         :mod:`ocl_sim.solve.kernel_source`)."""
         mod = _kernels(self.kd, self.lo, product.k)
         n, h, m = self.n, self.half, self.margin
-        ell = product.cols, product.dM, product.dC, pM, pC
+        pmc = np.empty(2 * n)  # the vectors in pairs (pM_j, pC_j), as the kernels read them
+        pmc[0::2] = pM
+        pmc[1::2] = pC
+        ell = product.cols, product.mc, pmc
         if self.parts is None:
             mod.one(*self.whole.args, *ell, 0, out, 0, 0, n)
             return out
