@@ -77,8 +77,9 @@ class CompiledLoop:
             h, m = cs.half, cs.margin
             self.split, self.kern = True, (cs.parts[0].args, cs.parts[1].args, h - m, h, m, n)
         self.prod = (prod.cols, prod.mc)
-        # the predictor's vectors in pairs (pM_j, pC_j) for the kernels (kernel_lanes), the
-        # steps' recurrence writing them in place through the two strided views
+        # the predictor's vectors in pairs (pM_j, pC_j), as the kernels read them
+        # (kernel_lanes) and the steps recur them (compiled_step.recur_pairs); s.pM and s.pC
+        # copied in and out through the two strided views
         self.pmc = np.zeros((n, 2))
         self.pM, self.pC = self.pmc[:, 0], self.pmc[:, 1]
         self.u_rest = _NO_ROWS if c.u_rest is None else c.u_rest
@@ -137,7 +138,7 @@ class CompiledLoop:
             i, status, iters, n_out, clock = self.mod.steps(
                 i0, i1, (mode, *self.kern), self.prod, s.buffers[0], s.buffers[1], c.ground,
                 self.u_rest, _NO_ROWS if lead is None else lead, front_m,
-                (self.z, s.zv, self.za, self.pM, self.pC, self.pmc.reshape(-1), s.v, self.Fp),
+                (self.z, s.zv, self.za, self.pmc.reshape(-1), s.v, self.Fp),
                 (self.act, self.slk, self.act_keep, self.slk_keep), self.extra, *c.rest,
                 c.cache.store, c.cache.clock, (self.F, self.dz, self.out_dofs, self.out_coef),
                 self.F_keep, _NO_ROWS if u_rec is None else u_rec, lo_rec,

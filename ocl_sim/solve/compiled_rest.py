@@ -19,7 +19,7 @@ import numpy as np
 from ocl_sim.solve.compiled_active_set import CONVERGED, solve_dynamic
 from ocl_sim.solve.compiled_step import recur
 
-__all__ = ["constants", "rest_of_step"]
+__all__ = ["constants", "recurrence_constants", "rest_before_recurrence", "rest_of_step"]
 
 
 @numba.njit(cache=True, nogil=True)
@@ -38,15 +38,57 @@ def rest_of_step(  # pragma: no cover - compiled
     i, ue, z, zv, za, pM, pC, v, active, slack, extra, consts, line_consts, store, clock,
     F, dz, out_dofs, out_coef,
 ):  # fmt: skip
-    """Step ``i`` after the line's predictor ``ue`` (see the module docstring).
+    """Step ``i`` after the line's predictor ``ue`` (see the module docstring): what
+    :func:`rest_before_recurrence` does, and then the line's Newmark recurrence of ``pM``,
+    ``pC`` (and ``v``) where the small system converged.
+
+    Parameters
+    ----------
+    pM, pC, v
+        The line's predictor vectors (recurred in place for the next step; ``v`` written
+        where the velocity is kept).
+    i, ue, z, zv, za, active, slack, extra, consts, line_consts, store, clock, F, dz,
+    out_dofs, out_coef
+        As :func:`rest_before_recurrence`.
+
+    Returns
+    -------
+    status, iterations, n_out, Fp, z_new, za_new
+        As :func:`rest_before_recurrence`.
+    """
+    status, it, n_out, Fp, z_new, za_new = rest_before_recurrence(
+        i, ue, z, zv, za, active, slack, extra, consts, line_consts, store, clock, F, dz,
+        out_dofs, out_coef,
+    )  # fmt: skip
+    if status == CONVERGED:
+        c1, c4, d0, d2, with_velocity = recurrence_constants(consts)
+        recur(ue[: pM.size], pM, pC, v, c1, c4, d0, d2, with_velocity)
+    return status, it, n_out, Fp, z_new, za_new
+
+
+@numba.njit(cache=True, nogil=True)
+def recurrence_constants(consts):  # pragma: no cover - compiled
+    """``(c1, 4 c0, d0, 2 d0, with_velocity)`` of the line's recurrence
+    (:func:`~ocl_sim.solve.compiled_step.recur`) from :func:`rest_of_step`'s ``consts``."""
+    sc = consts[14]
+    return sc[1], 4.0 * sc[0], sc[4], 2.0 * sc[4], consts[15]
+
+
+@numba.njit(cache=True, nogil=True)
+def rest_before_recurrence(  # pragma: no cover - compiled
+    i, ue, z, zv, za, active, slack, extra, consts, line_consts, store, clock,
+    F, dz, out_dofs, out_coef,
+):  # fmt: skip
+    """Step ``i`` after the line's predictor ``ue``, all but the line's recurrence (see the
+    module docstring; :func:`rest_of_step` adds it, the compiled loop recurs the vectors in
+    pairs, :func:`~ocl_sim.solve.compiled_step.recur_pairs`).
 
     Parameters
     ----------
     i, ue
         The step and the line's predictor (length ``n + 1``; corrected in place).
-    z, zv, za, pM, pC, v
-        The pantographs' state (``zv`` updated in place) and the line's predictor vectors
-        (recurred in place for the next step; ``v`` written where the velocity is kept).
+    z, zv, za
+        The pantographs' state (``zv`` updated in place).
     active, slack
         Trial sets: bool per pair (copied from the last step) and bool per dropper; the final
         sets on return.
@@ -115,8 +157,6 @@ def rest_of_step(  # pragma: no cover - compiled
     za_new = np.empty(n_z)
     for j in range(n_z):
         z_new[j] = z_lin[j] - w * head[j]
-    n = pM.size
-    recur(ue[:n], pM, pC, v, c1, 4.0 * c0, d0, 2.0 * d0, with_velocity)
     for j in range(n_z):
         za_new[j] = c0 * (z_new[j] - z[j]) - c1 * zv[j] - c2 * za[j]
         zv[j] += dt * ((1.0 - gam) * za[j] + gam * za_new[j])

@@ -22,7 +22,9 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["envelope", "newmark_recurrence", "put_differences", "recur"]
+from ocl_sim.solve.kernel_lanes import recur_two
+
+__all__ = ["envelope", "newmark_recurrence", "put_differences", "recur", "recur_pairs"]
 
 
 @numba.njit(cache=True, nogil=True)
@@ -36,6 +38,26 @@ def recur(u, pM, pC, v, c1, c4, d0, d2, with_velocity):  # pragma: no cover - co
             v[i] = x * d0 - pc
         pM[i] = (-pM[i] - c1 * pc) + c4 * x
         pC[i] = -pc + d2 * x
+
+
+@numba.njit(cache=True, nogil=True)
+def recur_pairs(u, pmc, v, c1, c4, d0, d2, with_velocity):  # pragma: no cover - compiled
+    """:func:`recur` on the vectors stored in pairs, ``pmc[2 i] = pM_i``, ``pmc[2 i + 1] =
+    pC_i`` (:mod:`ocl_sim.solve.kernel_lanes`), two entries at a time on four lanes
+    (:func:`~ocl_sim.solve.kernel_lanes.recur_two`): the same operations per entry, so the
+    same numbers; ``u`` holds at least ``pmc.size // 2`` entries."""
+    n = pmc.size // 2
+    if with_velocity:  # from pC before it recurs
+        for i in range(n):
+            v[i] = u[i] * d0 - pmc[2 * i + 1]
+    for j in range(0, n - 1, 2):
+        recur_two(pmc, j, u, c1, c4, d2)
+    if n % 2:
+        i = n - 1
+        x = u[i]
+        pc = pmc[2 * i + 1]
+        pmc[2 * i] = (-pmc[2 * i] - c1 * pc) + c4 * x
+        pmc[2 * i + 1] = -pc + d2 * x
 
 
 def newmark_recurrence(

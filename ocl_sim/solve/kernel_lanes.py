@@ -25,7 +25,7 @@ from numba.core import cgutils
 from numba.core.errors import TypingError
 from numba.extending import intrinsic
 
-__all__ = ["row_sum"]
+__all__ = ["recur_two", "row_sum"]
 
 
 @intrinsic
@@ -96,5 +96,70 @@ def row_sum(typingctx, mc, base, pmc, cols):
         lane_m = builder.extract_element(lanes, ir.Constant(ir.IntType(32), 0))
         lane_c = builder.extract_element(lanes, ir.Constant(ir.IntType(32), 1))
         return builder.fadd(lane_m, lane_c)
+
+    return sig, codegen
+
+
+@intrinsic
+def recur_two(typingctx, pmc, j, u, c1, c4, d2):
+    """The Newmark recurrence of entries ``j`` and ``j + 1`` of the vectors in pairs
+    (``pmc[2 j : 2 j + 4] = (pM_j, pC_j, pM_{j+1}, pC_{j+1})``), in place, on four lanes:
+    ``pM ← (−pM − c1 pC) + c4 u``, ``pC ← −pC + d2 u`` — the operations of
+    :func:`~ocl_sim.solve.compiled_step.recur` per entry, so the same numbers. A loop over
+    pairs stored this way does not vectorise by itself (its lanes alternate), so the recurrence
+    would take twice as long as on separate vectors.
+
+    Parameters
+    ----------
+    pmc
+        The vectors in pairs (1-D, contiguous float64), at least ``2 j + 4`` entries.
+    j
+        The first of the two entries.
+    u
+        The displacements (1-D, contiguous float64), at least ``j + 2`` entries.
+    c1, c4, d2
+        ``1/(β Δt)``, ``4/(β Δt²)``, ``2 γ/(β Δt)``.
+    """
+    for name, arr in (("pmc", pmc), ("u", u)):
+        if not (
+            isinstance(arr, types.Array)
+            and arr.ndim == 1
+            and arr.layout == "C"
+            and arr.dtype == types.float64
+        ):
+            raise TypingError(f"recur_two: {name} must be a contiguous 1-D float64 array")
+    if not isinstance(j, types.Integer):
+        raise TypingError("recur_two: j must be an integer")
+    sig = types.void(pmc, j, u, types.float64, types.float64, types.float64)
+
+    def codegen(context, builder, signature, args):
+        pmc_v, j_v, u_v, c1_v, c4_v, d2_v = args
+        i32, i64 = ir.IntType(32), ir.IntType(64)
+        quad, pair = ir.VectorType(ir.DoubleType(), 4), ir.VectorType(ir.DoubleType(), 2)
+        data = context.make_array(signature.args[0])(context, builder, pmc_v).data
+        udata = context.make_array(signature.args[2])(context, builder, u_v).data
+        j64 = context.cast(builder, j_v, signature.args[1], types.int64)
+        at = builder.bitcast(builder.gep(data, [builder.mul(j64, ir.Constant(i64, 2))]),
+                             quad.as_pointer())  # fmt: skip
+        p = builder.load(at, align=8)
+        x = builder.load(builder.bitcast(builder.gep(udata, [j64]), pair.as_pointer()), align=8)
+
+        def lanes(*values):
+            vec = ir.Constant(quad, None)
+            for t, value in enumerate(values):
+                vec = builder.insert_element(vec, value, ir.Constant(i32, t))
+            return vec
+
+        def shuffle(a, b, mask):
+            return builder.shuffle_vector(a, b, ir.Constant(ir.VectorType(i32, 4), mask))
+
+        xx = shuffle(x, ir.Constant(pair, None), [0, 0, 1, 1])  # (u_j, u_j, u_j+1, u_j+1)
+        pcs = shuffle(p, ir.Constant(quad, None), [1, 1, 3, 3])  # each entry's pC twice
+        neg = builder.fneg(p)
+        m_lanes = builder.fsub(neg, builder.fmul(lanes(c1_v, c1_v, c1_v, c1_v), pcs))
+        kept = shuffle(m_lanes, neg, [0, 5, 2, 7])  # (−pM − c1 pC, −pC, …)
+        new = builder.fadd(kept, builder.fmul(lanes(c4_v, d2_v, c4_v, d2_v), xx))
+        builder.store(new, at, align=8)
+        return context.get_dummy_value()
 
     return sig, codegen

@@ -49,7 +49,8 @@ DEPENDENCIES = (
 )
 
 # The fast steps [i0, i1) in one call (ocl_sim.solve.compiled_loop): per step the predictor by
-# one/two above, the rest of the step (compiled_rest.rest_of_step) and the recording
+# one/two above, the rest of the step (compiled_rest.rest_of_step: rest_before_recurrence and
+# the recurrence, here on the vectors in pairs, compiled_step.recur_pairs) and the recording
 # (compiled_record.record_step), the same calls in the same order as stepper.advance and
 # Recorder.record from Python. It returns at the first step the window must move for
 # (lead[i] > front), whose small system needs Python (NEED_COLUMNS, the sets of the step before
@@ -57,7 +58,8 @@ DEPENDENCIES = (
 # again) or fails, or at i1: (step reached, status, iterations, n_out, clock).
 _LOOP = """
 from ocl_sim.solve.compiled_record import record_step
-from ocl_sim.solve.compiled_rest import rest_of_step
+from ocl_sim.solve.compiled_rest import recurrence_constants, rest_before_recurrence
+from ocl_sim.solve.compiled_step import recur_pairs
 
 # the compiled modules it calls: {hash}
 
@@ -70,11 +72,12 @@ def steps(i0, i1, kern, prod, b0, b1, ground, u_rest, lead, front, state, sets, 
     R0, H0, f0, C0, D0, g0, v0, y0 = p0
     R1, H1, f1, C1, D1, g1, v1, y1 = p1
     cols, mc = prod
-    z, zv, za, pM, pC, pmc, v, Fp_out = state
+    z, zv, za, pmc, v, Fp_out = state
     act, slk, act_keep, slk_keep = sets
     F, dz, out_dofs, out_coef = outs
     r0, r1, r2, r3, r4 = rec
     m_line, m_loc, m_lmap, m_rows, m_ptr, m_col, m_val = rmap
+    c1, c4, d0, d2, with_velocity = recurrence_constants(consts)
     no_extra = np.zeros(0)
     iters = 0
     n_out = 0
@@ -102,14 +105,15 @@ def steps(i0, i1, kern, prod, b0, b1, ground, u_rest, lead, front, state, sets, 
         out_dofs[:] = 0
         out_coef[:] = 0.0
         extra = extra_all[i] if extra_all.shape[0] > 0 else no_extra
-        status, it, n_out, Fp, z_new, za_new = rest_of_step(
-            i, ue, z, zv, za, pM, pC, v, act, slk, extra, consts, line_consts, store, clock,
+        status, it, n_out, Fp, z_new, za_new = rest_before_recurrence(
+            i, ue, z, zv, za, act, slk, extra, consts, line_consts, store, clock,
             F, dz, out_dofs, out_coef,
         )
         if status != 0:  # the step runs again from Python, which ticks the clock itself
             act[:] = act_keep
             slk[:] = slk_keep
             return i, status, iters, n_out, clock - 1
+        recur_pairs(ue, pmc, v, c1, c4, d0, d2, with_velocity)
         iters += it
         z[:] = z_new
         za[:] = za_new

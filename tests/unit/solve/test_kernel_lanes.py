@@ -71,3 +71,22 @@ def test_row_sum_refuses_a_strided_vector():
 
     with pytest.raises(TypingError, match="contiguous 1-D float64"):
         f(np.ones(2), np.ones(4)[::2])
+
+
+@pytest.mark.parametrize("n", [1, 2, 7, 1000])
+@pytest.mark.parametrize("with_velocity", [False, True])
+def test_recurrence_in_pairs_is_the_recurrence_to_the_bit(n, with_velocity):
+    from ocl_sim.solve.compiled_step import recur, recur_pairs
+
+    rng = np.random.default_rng(n)
+    u = rng.standard_normal(n + 1) * 1e-2  # the ground entry last, as the steps' vector
+    pM, pC = rng.standard_normal(n) * 1e4, rng.standard_normal(n)
+    pmc = np.empty(2 * n)
+    pmc[0::2], pmc[1::2] = pM, pC
+    v_ref, v = np.zeros(n), np.zeros(n)
+    args = (1234.5, 4.5e6, 2000.0, 4000.0, with_velocity)  # c1, 4 c0, d0, 2 d0
+    recur(u[:n], pM, pC, v_ref, *args)
+    recur_pairs(u, pmc, v, *args)
+    assert np.array_equal(pmc[0::2], pM)
+    assert np.array_equal(pmc[1::2], pC)
+    assert np.array_equal(v, v_ref)
