@@ -22,8 +22,10 @@ Prints one JSON line for a scenario's line (default ``scenarios/annexA_id2.yaml`
    kernels (:mod:`ocl_sim.solve.kernels`), on one chain and as its two independent halves on
    two threads and on one (:func:`compiled_substitution_ms`), and the whole predictor of a
    fast step as the solver runs it, the product ``M pM + C pC`` formed in the forward sweep
-   (:func:`compiled_predictor_ms`), with ``predictor_realtime_bound`` = ``time_step_s /
-   predictor_ms``: the real-time factor the step could reach if nothing else in it cost.
+   (:func:`compiled_predictor_ms`; through ``solve_product``, which also puts ``pM`` and
+   ``pC`` into pairs for the kernels in each call, one pass the compiled loop does not make),
+   with ``predictor_realtime_bound`` = ``time_step_s / predictor_ms``: the real-time factor
+   the step could reach if nothing else in it cost.
 
 Usage: ``python benchmarks/floor.py [SCENARIO] [--method direct|window] [--cutoffs-Hz 20 50
 100] [--compiled]``. The figures and what they mean for issue 19 are in docs/benchmarks.md
