@@ -28,6 +28,19 @@ from numba.extending import intrinsic
 __all__ = ["recur_two", "row_sum"]
 
 
+def _require_vectors(caller: str, **arrays) -> None:
+    """Raise numba's TypingError unless each of ``arrays`` (numba types) is a contiguous 1-D
+    float64 array: the intrinsics address their entries from the data pointer alone."""
+    for name, arr in arrays.items():
+        if not (
+            isinstance(arr, types.Array)
+            and arr.ndim == 1
+            and arr.layout == "C"
+            and arr.dtype == types.float64
+        ):
+            raise TypingError(f"{caller}: {name} must be a contiguous 1-D float64 array")
+
+
 @intrinsic
 def row_sum(typingctx, mc, base, pmc, cols):
     """``(sm0 + sm1) + (sc0 + sc1)`` of one row (see the module docstring).
@@ -45,14 +58,7 @@ def row_sum(typingctx, mc, base, pmc, cols):
         The row's ``k`` columns, a tuple of integers; the first ``(k + 1) // 2`` terms are the
         first half of each sum, the others the second (an empty half adds ``0.0``).
     """
-    for name, arr in (("mc", mc), ("pmc", pmc)):
-        if not (
-            isinstance(arr, types.Array)
-            and arr.ndim == 1
-            and arr.layout == "C"
-            and arr.dtype == types.float64
-        ):
-            raise TypingError(f"row_sum: {name} must be a contiguous 1-D float64 array")
+    _require_vectors("row_sum", mc=mc, pmc=pmc)
     if not isinstance(base, types.Integer):
         raise TypingError("row_sum: base must be an integer")
     if not (
@@ -120,14 +126,7 @@ def recur_two(typingctx, pmc, j, u, c1, c4, d2):
     c1, c4, d2
         ``1/(β Δt)``, ``4/(β Δt²)``, ``2 γ/(β Δt)``.
     """
-    for name, arr in (("pmc", pmc), ("u", u)):
-        if not (
-            isinstance(arr, types.Array)
-            and arr.ndim == 1
-            and arr.layout == "C"
-            and arr.dtype == types.float64
-        ):
-            raise TypingError(f"recur_two: {name} must be a contiguous 1-D float64 array")
+    _require_vectors("recur_two", pmc=pmc, u=u)
     if not isinstance(j, types.Integer):
         raise TypingError("recur_two: j must be an integer")
     sig = types.void(pmc, j, u, types.float64, types.float64, types.float64)
